@@ -1,0 +1,41 @@
+// The viewer's frame against `shlight render` of the same view: reference PFM (linear, no
+// quantization) with the same exposure applied and clamped, coverage eroded by 2 px.
+import path from 'node:path';
+import fs from 'node:fs';
+import { shlight } from './server.mjs';
+import { grab } from './browser.mjs';
+import { renderArgs } from './scene.mjs';
+import { linearFromPng, readPfm, exposeClamp, maskFromCoverage, erode, maskCount, compareImages, writeMaskPng } from './image.mjs';
+
+export const TOLERANCE = 0.01;
+
+/// Render the reference (PFM + coverage + PNG), grab the viewer, compare. `setup` runs in the page
+/// before the grab (mode, camera, exposure, rotation…). Returns the statistics and file paths.
+export async function matchRender(page, { out, name, mesh, light, mode, camera, exposure, rotate = null, albedo = null, setup }) {
+  const base = path.join(out, name);
+  const args = renderArgs(mesh, light, mode, { camera, rotate, albedo });
+  await shlight([...args, '--coverage', `${base}_coverage.png`, '-o', `${base}_ref.pfm`]);
+  await shlight([...args, '--exposure', String(exposure), '-o', `${base}_ref.png`]);
+  await page.evaluate(setup.fn, setup.arg);
+  const shot = await grab(page, `${base}_viewer.png`);
+  const a = linearFromPng(shot);
+  const b = exposeClamp(readPfm(`${base}_ref.pfm`), exposure);
+  const cov = maskFromCoverage(`${base}_coverage.png`);
+  const interior = erode(cov, 2);
+  writeMaskPng(interior, `${base}_interior.png`);
+  const stats = compareImages(a, b, interior);
+  // The same against the reference's own 8-bit PNG (both sides quantized), and `shlight compare`'s view.
+  const png = compareImages(a, linearFromPng(`${base}_ref.png`), interior);
+  let cli = null;
+  try {
+    const r = await shlight(['compare', `${base}_viewer.png`, `${base}_ref.png`, '--mask', `${base}_interior.png`, '--range', '0.05', '-o', `${base}_diff.png`]);
+    cli = JSON.parse(r.stdout);
+  } catch (e) { cli = { error: e.message }; }
+  const result = { name, mode, rotate, exposure, covered: maskCount(cov), interior: maskCount(interior), vsPfm: stats, vsPng: png, cli: cli && { mean_rel: cli.mean_rel ?? cli.mean_relative_error, max_rel: cli.max_rel }, args: args.join(' ') };
+  fs.writeFileSync(`${base}_stats.json`, JSON.stringify(result, null, 1));
+  return result;
+}
+
+export function describe(r) {
+  return `${r.name}: mean rel ${(100 * r.vsPfm.meanRel).toFixed(3)}% (vs 8-bit ref ${(100 * r.vsPng.meanRel).toFixed(3)}%), max ${(100 * r.vsPfm.maxRel).toFixed(1)}% at ${r.vsPfm.maxAt}, ${(100 * r.vsPfm.fracOver1pct).toFixed(1)}% of ${r.interior} px over 1%, mean ${r.vsPfm.meanLsb.toFixed(2)} LSB`;
+}
