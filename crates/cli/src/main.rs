@@ -44,6 +44,8 @@ enum Command {
     Demo(cmd::demo::Args),
     /// SH reflection maps for glossy BRDFs (R&H 2002): build, eval, render-sphere, export-cubemaps.
     Shrm(cmd::shrm::Args),
+    /// Real-time relighting in the browser (WebGL2): serve the viewer on 127.0.0.1, or --export a static folder.
+    View(cmd::view::Args),
 }
 
 fn main() {
@@ -64,6 +66,7 @@ fn main() {
         Command::Compare(a) => cmd::compare::run(a),
         Command::Demo(a) => cmd::demo::run(a),
         Command::Shrm(a) => cmd::shrm::run(a),
+        Command::View(a) => cmd::view::run(a),
     };
     if let Err(e) = result {
         eprintln!("shlight: error: {e:#}");

@@ -8,6 +8,7 @@
 //! vec4s per channel, mode, bounces, samples, convention). Relighting in a shader is
 //! `Σ_j dot(_SH_T<cK+j>, L[c][4j..4j+3])` per channel.
 use crate::error::TransferError;
+use crate::cpca::CpcaFile;
 use crate::format::{mesh_hash, PrtFile, PrtHeader};
 use serde_json::{json, Value};
 use shlight_geometry::Mesh;
@@ -53,6 +54,12 @@ fn type_name(c: usize) -> &'static str {
 /// A GLB (glTF 2.0 binary) with one mesh of one triangle primitive: POSITION, NORMAL, the given
 /// float attributes, u32 indices; `extras` goes on the primitive.
 pub fn glb(mesh: &Mesh, attrs: &[Attribute], extras: Value) -> Vec<u8> {
+    glb_with_data(mesh, attrs, extras, None)
+}
+
+/// [`glb`], plus one float data accessor (no buffer-view target) whose index is written to
+/// `extras.shlight_cpca.cluster_matrices`.
+fn glb_with_data(mesh: &Mesh, attrs: &[Attribute], mut extras: Value, data: Option<&[f32]>) -> Vec<u8> {
     let nv = mesh.positions.len();
     let mut bin: Vec<u8> = Vec::new();
     let mut views = Vec::new();
@@ -90,6 +97,13 @@ pub fn glb(mesh: &Mesh, attrs: &[Attribute], extras: Value) -> Vec<u8> {
     let v = push(&mut bin, idx, 34963);
     accessors.push(json!({"bufferView": v, "componentType": 5125, "count": mesh.triangles.len() * 3, "type": "SCALAR"}));
     let indices = accessors.len() - 1;
+    if let Some(d) = data {
+        let off = bin.len();
+        bin.extend(d.iter().flat_map(|x| x.to_le_bytes()));
+        views.push(json!({"buffer": 0, "byteOffset": off, "byteLength": d.len() * 4}));
+        accessors.push(json!({"bufferView": views.len() - 1, "componentType": 5126, "count": d.len(), "type": "SCALAR"}));
+        extras["shlight_cpca"]["cluster_matrices"] = json!(accessors.len() - 1);
+    }
     let doc = json!({
         "asset": {"version": "2.0", "generator": "shlight"},
         "scene": 0,
@@ -123,9 +137,15 @@ pub fn vec4s_per_channel(lmax: usize) -> usize {
     ((lmax + 1) * (lmax + 1)).div_ceil(4)
 }
 
-/// The mesh with its diffuse transfer as `_SH_T<j>` vec4 attributes (see the module docs).
-pub fn transfer_glb(mesh: &Mesh, prt: &PrtFile) -> Result<Vec<u8>, TransferError> {
+/// The mesh with its diffuse transfer as `_SH_T<j>` vec4 attributes (see the module docs) and,
+/// when given, the CPCA-compressed glossy transfer (see [`cpca_attributes`]).
+pub fn transfer_glb(mesh: &Mesh, prt: &PrtFile, cpca: Option<&CpcaFile>) -> Result<Vec<u8>, TransferError> {
     check_mesh(mesh, &prt.header)?;
+    if let Some(c) = cpca {
+        if c.mesh_hash != prt.header.mesh_hash || c.vertices != prt.header.vertices {
+            return Err(TransferError::new("the CPCA model was not compressed from this transfer (mesh hash or vertex count differ)"));
+        }
+    }
     let h = &prt.header;
     let (n, ch, nv) = (prt.n_coeffs(), prt.channels(), prt.vertices());
     let k = vec4s_per_channel(h.lmax as usize);
@@ -154,7 +174,204 @@ pub fn transfer_glb(mesh: &Mesh, prt: &PrtFile) -> Result<Vec<u8>, TransferError
         "frame": shlight_sh::coeffs_file::FRAME,
         "exit_radiance": "B = sum_i T_i L_i per channel, L the radiance coefficients of the environment",
     }});
-    Ok(glb(mesh, &attrs, extras))
+    let mut extras = extras;
+    let mut matrices = None;
+    if let Some(c) = cpca {
+        let (a, info, m) = cpca_attributes(c);
+        attrs.extend(a);
+        extras["shlight_cpca"] = info;
+        matrices = Some(m);
+    }
+    Ok(glb_with_data(mesh, &attrs, extras, matrices.as_deref()))
+}
+
+/// The CPCA glossy transfer as GLB vertex attributes plus one data accessor:
+/// `_SH_CPCA_CLUSTER` (VEC4 float: the cluster index of glossy channel c in component c, exact
+/// integers), `_SH_CPCA_W<g*P4+j>` (VEC4 float: glossy channel g's weights 4j..4j+3, zero-padded,
+/// `P4 = ⌈pca/4⌉`), and the cluster matrices `f32 [clusters][1+pca][n][n]` (the mean, then the
+/// basis; row i, column j) in the accessor `extras.shlight_cpca.cluster_matrices` (SCALAR float,
+/// no buffer-view target: data, not a vertex stream). Returns (attributes, the extras entry,
+/// the matrices).
+pub fn cpca_attributes(c: &CpcaFile) -> (Vec<Attribute>, Value, Vec<f32>) {
+    let (nv, gc, pca) = (c.vertices as usize, c.glossy_channels as usize, c.pca as usize);
+    let p4 = pca.div_ceil(4);
+    let mut attrs = Vec::new();
+    let mut cl = vec![0.0f32; nv * 4];
+    for v in 0..nv {
+        for g in 0..gc.min(4) {
+            cl[v * 4 + g] = c.assignment[v * gc + g] as f32;
+        }
+    }
+    attrs.push(Attribute { name: "_SH_CPCA_CLUSTER".into(), components: 4, data: cl });
+    for g in 0..gc {
+        for j in 0..p4 {
+            let mut d = vec![0.0f32; nv * 4];
+            for v in 0..nv {
+                for q in 0..4 {
+                    if 4 * j + q < pca {
+                        d[v * 4 + q] = c.weights[(v * gc + g) * pca + 4 * j + q];
+                    }
+                }
+            }
+            attrs.push(Attribute { name: format!("_SH_CPCA_W{}", g * p4 + j), components: 4, data: d });
+        }
+    }
+    let n = ((c.lmax + 1) * (c.lmax + 1)) as usize;
+    let info = json!({
+        "lmax": c.lmax, "n": n, "clusters": c.clusters, "pca": pca, "glossy_channels": gc,
+        "weight_vec4_per_channel": p4, "relative_sq_error": c.relative_sq_error,
+        "layout": "M_p ≈ C[k][0] + Σ_j w_j C[k][1+j], k = _SH_CPCA_CLUSTER[g], w_j = _SH_CPCA_W<g*P4 + j/4>[j%4]; C = cluster_matrices [clusters][1+pca][n][n], row i, column j; L'_p = M_p L (transferred incident radiance)",
+    });
+    (attrs, info, c.cluster_data.clone())
+}
+
+/// What [`read_transfer_glb`] finds in a PRT GLB.
+pub struct GlbTransfer {
+    pub lmax: usize,
+    pub channels: usize,
+    pub mode: crate::Mode,
+    pub samples: usize,
+    pub vertices: usize,
+    /// `[vertex][channel][(lmax+1)²]`.
+    pub transfer: Vec<f32>,
+    /// The compressed glossy transfer, when the GLB carries one (its normals and mesh hash are
+    /// not in the GLB: `normals` is the GLB's NORMAL, `mesh_hash` 0).
+    pub cpca: Option<CpcaFile>,
+}
+
+/// Read the transfer (and CPCA glossy transfer) that [`transfer_glb`] wrote. `Ok(None)` for a
+/// GLB without `extras.shlight_prt` (a plain mesh). Every size and offset is checked against the
+/// file.
+pub fn read_transfer_glb(bytes: &[u8]) -> Result<Option<GlbTransfer>, TransferError> {
+    let bad = |m: &str| TransferError::new(format!("not a readable PRT GLB: {m}"));
+    if bytes.len() < 20 || &bytes[0..4] != b"glTF" {
+        return Err(bad("no glTF header"));
+    }
+    let u = |o: usize| -> Result<usize, TransferError> {
+        bytes.get(o..o + 4).map(|b| u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize).ok_or_else(|| bad("truncated"))
+    };
+    let jlen = u(12)?;
+    if &bytes[16..20] != b"JSON" || 20 + jlen > bytes.len() {
+        return Err(bad("bad JSON chunk"));
+    }
+    let doc: Value = serde_json::from_slice(&bytes[20..20 + jlen]).map_err(|e| bad(&format!("JSON: {e}")))?;
+    let prim = &doc["meshes"][0]["primitives"][0];
+    let info = &prim["extras"]["shlight_prt"];
+    if info.is_null() {
+        return Ok(None);
+    }
+    let b0 = 20 + jlen;
+    let blen = u(b0)?;
+    if bytes.get(b0 + 4..b0 + 8) != Some(b"BIN\0") || b0 + 8 + blen > bytes.len() {
+        return Err(bad("bad BIN chunk"));
+    }
+    let bin = &bytes[b0 + 8..b0 + 8 + blen];
+    let num = |v: &Value, what: &str| -> Result<usize, TransferError> { v.as_u64().map(|x| x as usize).ok_or_else(|| bad(&format!("{what} is missing"))) };
+    // An accessor's floats (tightly packed, as transfer_glb writes them).
+    let floats = |acc: usize, per: usize| -> Result<Vec<f32>, TransferError> {
+        let a = &doc["accessors"][acc];
+        if a["componentType"].as_u64() != Some(5126) {
+            return Err(bad(&format!("accessor {acc} is not float")));
+        }
+        let count = num(&a["count"], "accessor count")?;
+        let view = &doc["bufferViews"][num(&a["bufferView"], "accessor bufferView")?];
+        let off = num(&view["byteOffset"], "byteOffset").unwrap_or(0) + a["byteOffset"].as_u64().unwrap_or(0) as usize;
+        let len = count.checked_mul(per * 4).ok_or_else(|| bad("accessor too large"))?;
+        if off.checked_add(len).is_none_or(|e| e > bin.len() || len > num(&view["byteLength"], "byteLength").unwrap_or(0)) {
+            return Err(bad(&format!("accessor {acc} lies outside the buffer")));
+        }
+        Ok(bin[off..off + len].chunks_exact(4).map(|b| f32::from_le_bytes(b.try_into().expect("4 bytes"))).collect())
+    };
+    let attr = |name: &str| -> Result<usize, TransferError> { num(&prim["attributes"][name], &format!("attribute {name}")) };
+    let lmax = num(&info["lmax"], "shlight_prt.lmax")?;
+    let channels = num(&info["channels"], "shlight_prt.channels")?;
+    if lmax > crate::MAX_LMAX || !(channels == 1 || channels == 3) {
+        return Err(bad("lmax or channels out of range"));
+    }
+    let mode: crate::Mode = info["mode"].as_str().unwrap_or("").parse().map_err(|e: String| bad(&e))?;
+    let n = (lmax + 1) * (lmax + 1);
+    let k = vec4s_per_channel(lmax);
+    let normals = floats(attr("NORMAL")?, 3)?;
+    let nv = normals.len() / 3;
+    let mut transfer = vec![0.0f32; nv * channels * n];
+    for c in 0..channels {
+        for j in 0..k {
+            let d = floats(attr(&format!("_SH_T{}", c * k + j))?, 4)?;
+            if d.len() != nv * 4 {
+                return Err(bad("a transfer attribute's count differs from the vertex count"));
+            }
+            for v in 0..nv {
+                for q in 0..4 {
+                    if 4 * j + q < n {
+                        transfer[(v * channels + c) * n + 4 * j + q] = d[v * 4 + q];
+                    }
+                }
+            }
+        }
+    }
+    let ci = &info_cpca(&prim["extras"]);
+    let cpca = if ci.is_null() {
+        None
+    } else {
+        let (gl, clusters, pca, gc) = (num(&ci["lmax"], "cpca lmax")?, num(&ci["clusters"], "cpca clusters")?, num(&ci["pca"], "cpca pca")?, num(&ci["glossy_channels"], "cpca glossy_channels")?);
+        if gl > crate::MAX_GLOSSY_LMAX || clusters == 0 || gc == 0 || gc > 4 || pca > 1024 {
+            return Err(bad("CPCA sizes out of range"));
+        }
+        let gn = (gl + 1) * (gl + 1);
+        let cluster_data = floats(num(&ci["cluster_matrices"], "cpca cluster_matrices")?, 1)?;
+        if cluster_data.len() != clusters * (1 + pca) * gn * gn {
+            return Err(bad("CPCA cluster matrices have the wrong size"));
+        }
+        let cl = floats(attr("_SH_CPCA_CLUSTER")?, 4)?;
+        if cl.len() != nv * 4 {
+            return Err(bad("_SH_CPCA_CLUSTER count differs from the vertex count"));
+        }
+        let mut assignment = vec![0u32; nv * gc];
+        for v in 0..nv {
+            for g in 0..gc {
+                let x = cl[v * 4 + g];
+                if !(x >= 0.0 && x < clusters as f32 && x.fract() == 0.0) {
+                    return Err(bad(&format!("cluster index {x} out of range")));
+                }
+                assignment[v * gc + g] = x as u32;
+            }
+        }
+        let p4 = pca.div_ceil(4);
+        let mut weights = vec![0.0f32; nv * gc * pca];
+        for g in 0..gc {
+            for j in 0..p4 {
+                let d = floats(attr(&format!("_SH_CPCA_W{}", g * p4 + j))?, 4)?;
+                if d.len() != nv * 4 {
+                    return Err(bad("a CPCA weight attribute's count differs from the vertex count"));
+                }
+                for v in 0..nv {
+                    for q in 0..4 {
+                        if 4 * j + q < pca {
+                            weights[(v * gc + g) * pca + 4 * j + q] = d[v * 4 + q];
+                        }
+                    }
+                }
+            }
+        }
+        Some(CpcaFile {
+            lmax: gl as u32,
+            vertices: nv as u32,
+            glossy_channels: gc as u32,
+            mesh_hash: 0,
+            relative_sq_error: ci["relative_sq_error"].as_f64().unwrap_or(f64::NAN) as f32,
+            pca: pca as u32,
+            normals,
+            cluster_data,
+            clusters: clusters as u32,
+            assignment,
+            weights,
+        })
+    };
+    Ok(Some(GlbTransfer { lmax, channels, mode, samples: info["samples"].as_u64().unwrap_or(0) as usize, vertices: nv, transfer, cpca }))
+}
+
+fn info_cpca(extras: &Value) -> Value {
+    extras["shlight_cpca"].clone()
 }
 
 /// Per-vertex radiance `[vertex][channels]` as a GLB: `COLOR_0` (linear, clamped to [0,1], grey

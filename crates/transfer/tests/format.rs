@@ -129,7 +129,7 @@ fn transfer_glb_carries_the_documented_attributes() {
     let tr = tracer(&mesh);
     let o = BakeOptions { lmax: 4, mode: Mode::Unshadowed, albedo: shlight_transfer::Albedo::Constant(vec![0.2, 0.4, 0.6]), ..Default::default() };
     let prt = bake(&mesh, tr.as_ref(), &o, &Silent).unwrap().prt;
-    let glb = transfer_glb(&mesh, &prt).unwrap();
+    let glb = transfer_glb(&mesh, &prt, None).unwrap();
     assert_eq!(&glb[0..4], b"glTF");
     let jlen = u32_at(&glb, 12) as usize;
     let doc: serde_json::Value = serde_json::from_slice(&glb[20..20 + jlen]).unwrap();
@@ -182,7 +182,7 @@ fn transfer_glb_carries_the_documented_attributes() {
     assert_eq!(u32_at(&glb, 8) as usize, glb.len());
     // The wrong mesh is refused.
     let other = shapes::icosphere([0.0; 3], 1.0, 1);
-    assert!(transfer_glb(&other, &prt).unwrap_err().to_string().contains("vertices"));
+    assert!(transfer_glb(&other, &prt, None).unwrap_err().to_string().contains("vertices"));
     let mut moved = mesh.clone();
     moved.positions[3][0] += 1e-3;
     assert!(check_mesh(&moved, &prt.header).unwrap_err().to_string().contains("hash"));

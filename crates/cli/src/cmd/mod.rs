@@ -14,3 +14,4 @@ pub mod render;
 pub mod shrm;
 pub mod compare;
 pub mod demo;
+pub mod view;

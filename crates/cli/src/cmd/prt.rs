@@ -156,15 +156,22 @@ pub struct CompressArgs {
     output: Option<PathBuf>,
 }
 
-/// Write the mesh with its diffuse transfer as one GLB (`_SH_T<j>` vertex attributes).
+/// Write the mesh with its diffuse transfer as one GLB (`_SH_T<j>` vertex attributes), and with
+/// --cpca its compressed glossy transfer (`_SH_CPCA_*` attributes and the cluster matrices; see
+/// docs/formats.md). `shlight view` opens such a GLB.
 #[derive(clap::Args)]
-#[command(after_help = "Example:\n  shlight prt export bunny.prt --mesh bunny.ply -o bunny_prt.glb")]
+#[command(after_help = "Examples:\n  shlight prt export bunny.prt --mesh bunny.ply -o bunny_prt.glb\n  \
+    shlight prt compress bunny.prt --clusters 32 --pca 6 -o bunny.cpca\n  \
+    shlight prt export bunny.prt --mesh bunny.ply --cpca bunny.cpca -o bunny_prt.glb")]
 pub struct ExportArgs {
     /// The .prt file.
     prt: PathBuf,
     /// The mesh it was baked on (checked against the hash).
     #[arg(long)]
     mesh: PathBuf,
+    /// Also carry this CPCA compression of the .prt's glossy matrices (`shlight prt compress`).
+    #[arg(long)]
+    cpca: Option<PathBuf>,
     /// Output .glb.
     #[arg(short, long)]
     output: PathBuf,
@@ -240,7 +247,7 @@ fn run_bake(a: BakeArgs) -> Result<()> {
     let r = bake(&mesh, tracer.as_ref(), &opts, &bar).map_err(|e| anyhow!("{}: {e}", a.mesh.display()))?;
     let bytes = r.prt.to_bytes().map_err(|e| anyhow!("{e}"))?;
     let glb = match &a.glb {
-        Some(_) => Some(transfer_glb(&mesh, &r.prt).map_err(|e| anyhow!("{e}"))?),
+        Some(_) => Some(transfer_glb(&mesh, &r.prt, None).map_err(|e| anyhow!("{e}"))?),
         None => None,
     };
     write_output(Some(&a.output), &bytes)?;
@@ -390,7 +397,14 @@ fn run_export(a: ExportArgs) -> Result<()> {
     }
     let prt = read_prt(&a.prt)?;
     let mesh = load_mesh(&a.mesh, prt.header.flags & FLAG_WELDED != 0)?;
-    let glb = transfer_glb(&mesh, &prt).map_err(|e| anyhow!("{} does not match {}: {e}", a.mesh.display(), a.prt.display()))?;
+    let cpca = match &a.cpca {
+        Some(p) => {
+            let bytes = std::fs::read(p).with_context(|| format!("cannot read {}", p.display()))?;
+            Some(CpcaFile::from_bytes(&bytes).map_err(|e| anyhow!("{}: {e}", p.display()))?)
+        }
+        None => None,
+    };
+    let glb = transfer_glb(&mesh, &prt, cpca.as_ref()).map_err(|e| anyhow!("{} does not match {}: {e}", a.mesh.display(), a.prt.display()))?;
     write_output(Some(&a.output), &glb)
 }
 

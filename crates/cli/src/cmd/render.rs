@@ -13,7 +13,7 @@ use shlight_render::mesh::{trace_primary, HitBuffer, Scene, VertexAlbedo};
 use shlight_render::pathtrace::{path_trace, PathOptions, Sampling};
 use shlight_render::perspective::{parse_camera, PerspectiveCamera};
 use shlight_render::prt::{render_diffuse, render_glossy};
-use shlight_glossy::brdf_sh::{choose_orders, coefficients, Spectrum, DEFAULT_MAX_BYTES};
+use shlight_glossy::brdf_sh::{choose_orders, coefficients, OrderChoice, Spectrum, DEFAULT_MAX_BYTES};
 use shlight_glossy::shrm::{build as build_shrm, Shrm};
 use shlight_glossy::Brdf;
 use shlight_sh::rotation::Mat3;
@@ -70,11 +70,28 @@ pub enum SamplingKind {
 }
 
 /// The BRDF of `--mode shrm` without --brdf or --shrm.
-const DEFAULT_BRDF: &str = "phong:s=32";
+pub const DEFAULT_BRDF: &str = "phong:s=32";
 /// The estimated error the reflection map's orders are chosen for.
 const SHRM_EPSILON: f64 = 0.02;
 /// The degree of the light's spectrum the order choice looks at.
 const SHRM_SPECTRUM_LMAX: usize = 32;
+
+/// The orders of an SH reflection map of `env` for `brdf` (the estimated error [`SHRM_EPSILON`],
+/// the light's spectrum up to [`SHRM_SPECTRUM_LMAX`]; `lmax` forces the lighting order), and the
+/// light's coefficients at that spectrum degree. `shlight render --mode shrm` and `shlight view`
+/// both build their maps through this and [`shrm_from_choice`], so they agree texel for texel.
+pub fn shrm_orders(env: &Environment, light: &Path, brdf: &Brdf, lmax: Option<usize>) -> Result<(OrderChoice, ShCoeffs)> {
+    let probe = env.coeffs(SHRM_SPECTRUM_LMAX).map_err(|e| anyhow!("{}: {e}", light.display()))?;
+    let c = choose_orders(brdf, SHRM_EPSILON, lmax, None, None, &Spectrum::of(&probe), DEFAULT_MAX_BYTES).map_err(|e| anyhow!("{}: {e}", brdf.canonical()))?;
+    Ok((c, probe))
+}
+
+/// Build the reflection map of `choice` from `light` (coefficients at lmax ≥ `choice.lmax`,
+/// truncated here).
+pub fn shrm_from_choice(light: &ShCoeffs, brdf: &Brdf, c: &OrderChoice) -> Result<Shrm> {
+    let co = coefficients(brdf, c.lmax, c.view_lmax).map_err(|e| anyhow!("{e}"))?;
+    build_shrm(&light.with_lmax(c.lmax)?, brdf, &co, c.lmax, c.view_lmax, c.size).map_err(|e| anyhow!("{e}"))
+}
 
 /// What fills the pixels the mesh does not cover.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -402,9 +419,7 @@ pub fn run(a: Args) -> Result<()> {
     let t_proj = Instant::now();
     let (shrm_choice, spectrum_probe) = match &brdf {
         Some(b) => {
-            let probe = env.coeffs(SHRM_SPECTRUM_LMAX).map_err(|e| anyhow!("{}: {e}", a.light.display()))?;
-            let c = choose_orders(b, SHRM_EPSILON, a.lmax, None, None, &Spectrum::of(&probe), DEFAULT_MAX_BYTES)
-                .map_err(|e| anyhow!("{}: {e}", b.canonical()))?;
+            let (c, probe) = shrm_orders(&env, &a.light, b, a.lmax)?;
             (Some(c), Some(probe))
         }
         None => (None, None),
@@ -449,8 +464,7 @@ pub fn run(a: Args) -> Result<()> {
             let map = match (shrm_file, &brdf, &shrm_choice) {
                 (Some(m), _, _) => m,
                 (None, Some(b), Some(c)) => {
-                    let co = coefficients(b, c.lmax, c.view_lmax).map_err(|e| anyhow!("{e}"))?;
-                    let m = build_shrm(&base.with_lmax(c.lmax)?, b, &co, c.lmax, c.view_lmax, c.size).map_err(|e| anyhow!("{e}"))?;
+                    let m = shrm_from_choice(&base, b, c)?;
                     say(format!(
                         "built an SH reflection map for {}: P_L {}, P_B {}, {}×{} grid, estimated error {:.3} ({:.2} s)",
                         b.canonical(),
