@@ -12,12 +12,12 @@ import { matchRender, describe, TOLERANCE } from './lib/match.mjs';
 
 const OUT = outDir('render_match');
 const ALBEDO = 0.8;
-let s, camera, exposure;
+let s, camera, exposure, scene;
 const results = [];
 
 before(async () => {
   s = await viewerSession(MESH_SMALL, LIGHT);
-  const scene = await fetchJson(s.page, 'scene.json');
+  scene = await fetchJson(s.page, 'scene.json');
   camera = scene.camera;
   exposure = Math.round(scene.light.auto_exposure * 100) / 100;
 });
@@ -43,7 +43,7 @@ async function check(name, mode, opts = {}) {
   const r = await matchRender(s.page, {
     out: OUT, name, mesh: MESH_SMALL, light: LIGHT, mode, camera: opts.cam || camera, exposure,
     rotate: opts.rotate && opts.rotate !== 'identity' ? opts.rotate : null, albedo: mode === 'shrm' ? null : ALBEDO,
-    setup: setup(mode, opts),
+    setup: setup(mode, opts), scene,
   });
   results.push(r);
   assert.ok(r.interior > 1000, `only ${r.interior} interior pixels`);
@@ -67,7 +67,7 @@ for (const rot of ROTATIONS) {
 
 // Informational: glossy PRT is CPCA-compressed in the viewer, exact in the CLI; no tolerance set by the issue.
 test('glossy against shlight render (reported, not asserted)', async () => {
-  const r = await matchRender(s.page, { out: OUT, name: 'glossy', mesh: MESH_SMALL, light: LIGHT, mode: 'glossy', camera, exposure, albedo: ALBEDO, setup: setup('glossy') });
+  const r = await matchRender(s.page, { out: OUT, name: 'glossy', mesh: MESH_SMALL, light: LIGHT, mode: 'glossy', camera, exposure, albedo: ALBEDO, setup: setup('glossy'), scene });
   results.push(r);
   console.log('# ' + describe(r));
 });

@@ -140,8 +140,17 @@ test('malformed requests do not crash the server', async () => {
   // A client that connects and says nothing must not block the next one.
   const idle = net.connect({ host: '127.0.0.1', port: srv.port });
   await new Promise((r) => idle.on('connect', r));
-  const r = await rawRequest(srv.port, `GET /scene.json HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n`, { timeoutMs: 5000 });
+  const r = await get(srv.port, '/scene.json');
   idle.destroy();
   assert.equal(r.status, 200, `with an idle connection open: ${r.status} (${r.closed})`);
   assert.equal(srv.proc.exitCode, null, 'the server exited');
+});
+
+test('a foreign Host header (DNS rebinding) is refused', async () => {
+  for (const h of ['evil.example', `evil.example:${srv.port}`, `127.0.0.1.evil.example:${srv.port}`, `192.0.2.1:${srv.port}`]) {
+    const r = await rawRequest(srv.port, `GET /scene.json HTTP/1.1\r\nHost: ${h}\r\nConnection: close\r\n\r\n`);
+    assert.ok(r.status >= 400 && r.status < 500, `Host: ${h} → ${r.status}`);
+  }
+  const ok = await rawRequest(srv.port, `GET /scene.json HTTP/1.1\r\nHost: localhost:${srv.port}\r\nConnection: close\r\n\r\n`);
+  assert.equal(ok.status, 200, `Host: localhost:${srv.port} → ${ok.status}`);
 });

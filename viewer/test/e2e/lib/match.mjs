@@ -11,9 +11,9 @@ export const TOLERANCE = 0.01;
 
 /// Render the reference (PFM + coverage + PNG), grab the viewer, compare. `setup` runs in the page
 /// before the grab (mode, camera, exposure, rotation…). Returns the statistics and file paths.
-export async function matchRender(page, { out, name, mesh, light, mode, camera, exposure, rotate = null, albedo = null, setup }) {
+export async function matchRender(page, { out, name, mesh, light, mode, camera, exposure, rotate = null, albedo = null, setup, scene = null }) {
   const base = path.join(out, name);
-  const args = renderArgs(mesh, light, mode, { camera, rotate, albedo });
+  const args = renderArgs(mesh, light, mode, { camera, rotate, albedo, brdf: scene?.shrm?.brdf, phong: scene?.glossy?.phong });
   await shlight([...args, '--coverage', `${base}_coverage.png`, '-o', `${base}_ref.pfm`]);
   await shlight([...args, '--exposure', String(exposure), '-o', `${base}_ref.png`]);
   await page.evaluate(setup.fn, setup.arg);

@@ -7,18 +7,21 @@ export const SIZE = 256;
 /// `shlight view` arguments for MESH under LIGHT (quick: the server tests, which never draw).
 export function viewArgs(mesh, light, { quick = false } = {}) {
   const b = quick ? { ...BAKE, samples: 16 } : BAKE;
-  return [mesh, '--light', light, '--lmax', String(b.lmax), '--samples', String(b.samples), '--bounces', String(b.bounces), '--seed', String(b.seed)];
+  const a = [mesh, '--light', light, '--lmax', String(b.lmax), '--samples', String(b.samples), '--bounces', String(b.bounces), '--seed', String(b.seed), '--brdf', SHRM.brdf];
+  if (quick) a.push('--no-glossy');
+  return a;
 }
 
 /// `shlight render` arguments reproducing the viewer's mode `mode` of the same scene.
-export function renderArgs(mesh, light, mode, { camera, size = SIZE, rotate = null, albedo = null } = {}) {
+export function renderArgs(mesh, light, mode, { camera, size = SIZE, rotate = null, albedo = null, brdf = SHRM.brdf, phong = 16 } = {}) {
   const a = [mesh, '--light', light, '--mode', mode, '--size', String(size), '--background', 'black', '-q'];
   if (camera) a.push('--camera', cameraSpec(camera));
   if (rotate) a.push('--rotate-light', rotate);
   if (albedo != null && mode !== 'shrm') a.push('--albedo', String(albedo));
   if (['unshadowed', 'shadowed', 'interreflected', 'glossy'].includes(mode)) a.push('--lmax', String(BAKE.lmax), '--samples', String(BAKE.samples), '--seed', String(BAKE.seed));
   if (mode === 'interreflected') a.push('--bounces', String(BAKE.bounces));
-  if (mode === 'shrm') a.push('--brdf', SHRM.brdf);
+  if (mode === 'shrm') a.push('--brdf', brdf);
+  if (mode === 'glossy') a.push('--phong', String(phong));
   return a;
 }
 
