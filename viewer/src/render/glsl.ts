@@ -1,0 +1,93 @@
+/**
+ * GLSL ES 3.00 snippets shared by every mode: the SH basis (generated straight-line code), the
+ * output encoding, float-array texture fetches.
+ */
+
+/** Width in texels of every data texture (a power of two ≤ WebGL2's guaranteed 2048). */
+export const DATA_TEX_WIDTH = 2048;
+const WIDTH_LOG2 = 11;
+
+/** A GLSL float literal with f32 precision (always has a '.' or an exponent). */
+export function glslFloat(v: number): string {
+  if (!Number.isFinite(v)) throw new Error(`non-finite GLSL constant ${v}`);
+  if (v === 0) return "0.0";
+  const s = v.toPrecision(9);
+  return /[.e]/.test(s) ? s : s + ".0";
+}
+
+/**
+ * GLSL of `void shBasis(vec3 d, out float y[N])`, N = (lmax+1)², d a unit vector: the real SH
+ * basis of docs/conventions.md (no Condon–Shortley phase, index l(l+1)+m), by the recurrence of
+ * crates/sh/src/basis.rs unrolled with its constants evaluated here in f64:
+ *
+ *   y_l^m = √2 Q_l^m C_m (m > 0), √2 Q_l^|m| S_|m| (m < 0), Q_l^0 (m = 0), where
+ *   C_m + i S_m = (x + iy)^m, and Q_l^m = K_l^m P_l^m(z)/sin^mθ is a polynomial in z:
+ *   Q_0^0 = 1/√(4π), Q_m^m = √((2m+1)/(2m)) Q_{m−1}^{m−1},
+ *   Q_l^m = a_l^m (z Q_{l−1}^m − Q_{l−2}^m / a_{l−1}^m),  a_l^m = √((4l²−1)/(l²−m²)).
+ * The √2 of m ≠ 0 is folded into each column's starting value Q_m^m (the recurrence is linear).
+ * Checked against `shlight basis` and viewer/src/sh/basis.ts (see viewer/test).
+ */
+export function shBasisGlsl(lmax: number, name = "shBasis"): string {
+  const n = (lmax + 1) ** 2;
+  const a = (l: number, m: number) => Math.sqrt((4 * l * l - 1) / (l * l - m * m));
+  const lines: string[] = [];
+  lines.push(`void ${name}(vec3 d, out float y[${n}]) {`);
+  lines.push(`  float x = d.x, yv = d.y, z = d.z;`);
+  // C_m, S_m by repeated multiplication with x + iy.
+  if (lmax >= 1) lines.push(`  float c1 = x, s1 = yv;`);
+  for (let m = 2; m <= lmax; m++) {
+    lines.push(`  float c${m} = x * c${m - 1} - yv * s${m - 1}, s${m} = x * s${m - 1} + yv * c${m - 1};`);
+  }
+  let qmm = 1 / Math.sqrt(4 * Math.PI);
+  for (let m = 0; m <= lmax; m++) {
+    if (m > 0) qmm *= Math.sqrt((2 * m + 1) / (2 * m));
+    const start = m === 0 ? qmm : Math.SQRT2 * qmm;
+    // Q_m^m (with √2) is a constant; then the recurrence up the column.
+    lines.push(`  float q${m}_${m} = ${glslFloat(start)};`);
+    for (let l = m + 1; l <= lmax; l++) {
+      const al = a(l, m);
+      if (l === m + 1) {
+        lines.push(`  float q${l}_${m} = ${glslFloat(al)} * z * q${l - 1}_${m};`);
+      } else {
+        const b = 1 / a(l - 1, m);
+        lines.push(`  float q${l}_${m} = ${glslFloat(al)} * (z * q${l - 1}_${m} - ${glslFloat(b)} * q${l - 2}_${m});`);
+      }
+    }
+    for (let l = m; l <= lmax; l++) {
+      const i = l * (l + 1);
+      if (m === 0) lines.push(`  y[${i}] = q${l}_0;`);
+      else lines.push(`  y[${i + m}] = q${l}_${m} * c${m}; y[${i - m}] = q${l}_${m} * s${m};`);
+    }
+  }
+  lines.push(`}`);
+  return lines.join("\n");
+}
+
+/**
+ * `vec3 encodeOutput(vec3 linear)`: ×2^exposure, clamp to [0, 1], sRGB transfer curve, exactly as
+ * `shlight render`'s PNG with `--tone-map clamp` (crates/maps/src/io/ldr.rs `linear_to_srgb`;
+ * non-finite values become 0). The canvas is RGBA8 without colour management.
+ */
+export const ENCODE_GLSL = `
+uniform float uExposureGain; // 2^exposure (stops)
+vec3 encodeOutput(vec3 v) {
+  v *= uExposureGain;
+  bvec3 bad = bvec3(isnan(v.x) || isinf(v.x), isnan(v.y) || isinf(v.y), isnan(v.z) || isinf(v.z));
+  v = mix(clamp(v, 0.0, 1.0), vec3(0.0), bvec3(bad));
+  vec3 lo = v * 12.92;
+  vec3 hi = 1.055 * pow(v, vec3(1.0 / 2.4)) - 0.055;
+  return mix(hi, lo, lessThanEqual(v, vec3(0.0031308)));
+}
+`;
+
+/**
+ * Fetches from data textures of width DATA_TEX_WIDTH: `fetchVec(t, i)` the i-th RGBA texel (one
+ * record: rgb channels), `fetchFloat(t, i)` the i-th float of a packed float array (4 per texel).
+ */
+export const FETCH_GLSL = `
+ivec2 dataCoord(int i) { return ivec2(i & ${DATA_TEX_WIDTH - 1}, i >> ${WIDTH_LOG2}); }
+vec4 fetchVec(highp sampler2D t, int i) { return texelFetch(t, dataCoord(i), 0); }
+float fetchFloat(highp sampler2D t, int i) { return texelFetch(t, dataCoord(i >> 2), 0)[i & 3]; }
+`;
+
+export const PRECISION = `precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n`;

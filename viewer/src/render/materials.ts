@@ -1,0 +1,317 @@
+/**
+ * The shaders of every mode (GLSL ES 3.00, RawShaderMaterial). World frame = model frame (the
+ * mesh is drawn untransformed); per-pixel directions in world coordinates.
+ *
+ * Mesh attributes: `position`, `normal` (unit, per vertex), `albedo` (linear RGB per vertex: the
+ * mesh's colours, or the constant of the albedo control). Back faces (gl_FrontFacing false; the
+ * mesh is counter-clockwise seen from the front) are black in every mode, as `shlight render`.
+ */
+import * as THREE from "three";
+import { ENCODE_GLSL, FETCH_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
+
+const MESH_VS_HEAD = `
+in vec3 position;
+in vec3 normal;
+in vec3 albedo;
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+`;
+
+const FS_HEAD = `
+out vec4 fragColor;
+`;
+
+function material(vs: string, fs: string, uniforms: Record<string, THREE.IUniform>, side: THREE.Side = THREE.DoubleSide): THREE.RawShaderMaterial {
+  return new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3,
+    vertexShader: PRECISION + vs,
+    fragmentShader: PRECISION + fs,
+    uniforms,
+    side,
+    depthTest: true,
+    depthWrite: true,
+  });
+}
+
+/** Uniforms every mesh and background material has. */
+export function commonUniforms(): Record<string, THREE.IUniform> {
+  return { uExposureGain: { value: 1 } };
+}
+
+/**
+ * Irradiance (Ramamoorthi & Hanrahan 2001), per pixel: B = ρ Σ_i (Â_l h_l/π) L'_i y_i(n), n the
+ * interpolated vertex normal normalized. `uIrr` holds (Â_l h_l/π) L'_i, zero above the chosen lmax.
+ */
+export function irradianceMaterial(lmax: number): THREE.RawShaderMaterial {
+  const n = (lmax + 1) ** 2;
+  const vs = MESH_VS_HEAD + `
+out vec3 vNormal;
+out vec3 vAlbedo;
+void main() {
+  vNormal = normal;
+  vAlbedo = albedo;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+  const fs = FS_HEAD + ENCODE_GLSL + shBasisGlsl(lmax) + `
+in vec3 vNormal;
+in vec3 vAlbedo;
+uniform vec3 uIrr[${n}];
+void main() {
+  if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  float y[${n}];
+  shBasis(normalize(vNormal), y);
+  vec3 e = vec3(0.0);
+  for (int i = 0; i < ${n}; i++) e += uIrr[i] * y[i];
+  fragColor = vec4(encodeOutput(vAlbedo * e), 1.0);
+}`;
+  return material(vs, fs, { ...commonUniforms(), uIrr: { value: new Float32Array(3 * n) } });
+}
+
+/**
+ * Diffuse PRT (Sloan et al. 2002), per vertex: B_c = Σ_i T̃_i,c L'_i,c with T̃ the transfer with
+ * the albedo folded in (lighting.ts `effectiveTransfer`), fetched by gl_VertexID from `uTransfer`
+ * (record vertex·n + i); B interpolated per pixel (perspective-correct, as the CPU's hit
+ * barycentrics).
+ */
+export function diffusePrtMaterial(lmax: number): THREE.RawShaderMaterial {
+  const n = (lmax + 1) ** 2;
+  const vs = MESH_VS_HEAD + FETCH_GLSL + `
+uniform highp sampler2D uTransfer;
+uniform vec3 uLight[${n}];
+out vec3 vColor;
+void main() {
+  int base = gl_VertexID * ${n};
+  vec3 b = vec3(0.0);
+  for (int i = 0; i < ${n}; i++) b += fetchVec(uTransfer, base + i).rgb * uLight[i];
+  vColor = b;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+  const fs = FS_HEAD + ENCODE_GLSL + `
+in vec3 vColor;
+void main() {
+  if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  fragColor = vec4(encodeOutput(vColor), 1.0);
+}`;
+  return material(vs, fs, { ...commonUniforms(), uTransfer: { value: null }, uLight: { value: new Float32Array(3 * n) } });
+}
+
+/**
+ * Glossy PRT with CPCA (Sloan et al. 2003), per vertex: per channel c the vertex's cluster k
+ * (`uAssign`, [vertex][channels]) and weights w_j (`uWeights`, [vertex][channels][pca]) blend the
+ * per-cluster projections P_kj = M_kj L' (`uProj`, record (k(1+pca)+j)n + i, rgb = light
+ * channel; computed on the CPU each frame): L'_p = P_k0 + Σ_j w_j P_kj, then
+ * B = Σ_l c_l Σ_m L'_p,lm y_lm(R), R = 2(N·V)N − V the view (vertex → eye) reflected about the
+ * vertex normal, c_l the normalized Phong lobe's zonal factors (`uLobe`, per coefficient).
+ * Optionally + kd × the shadowed diffuse PRT (`uTransfer`, as diffusePrtMaterial).
+ */
+export function glossyMaterial(o: { lmax: number; pca: number; channels: number; diffuseLmax: number | null }): THREE.RawShaderMaterial {
+  const n = (o.lmax + 1) ** 2;
+  const nd = o.diffuseLmax === null ? 0 : (o.diffuseLmax + 1) ** 2;
+  const P = o.pca;
+  const ch = o.channels;
+  const vs = MESH_VS_HEAD + FETCH_GLSL + shBasisGlsl(o.lmax) + `
+uniform highp sampler2D uProj;
+uniform highp sampler2D uAssign;
+uniform highp sampler2D uWeights;
+uniform float uLobe[${n}];
+uniform vec3 uEye;      // camera position, world
+uniform float uKs;
+${nd ? `uniform highp sampler2D uTransfer;
+uniform vec3 uDiffuseLight[${nd}];
+uniform float uKd;` : ""}
+out vec3 vColor;
+void main() {
+  vec3 nrm = normalize(normal);
+  vec3 v = normalize(uEye - position);
+  vec3 r = normalize(2.0 * dot(nrm, v) * nrm - v);
+  float y[${n}];
+  shBasis(r, y);
+  vec3 b = vec3(0.0);
+  for (int c = 0; c < 3; c++) {
+    int pt = gl_VertexID * ${ch} + ${ch === 1 ? "0" : "c"};
+    int k = int(fetchFloat(uAssign, pt) + 0.5);
+    float w[${Math.max(P, 1)}];
+    for (int j = 0; j < ${P}; j++) w[j] = fetchFloat(uWeights, pt * ${P} + j);
+    int base = k * ${(1 + P) * n};
+    float s = 0.0;
+    for (int i = 0; i < ${n}; i++) {
+      float lp = fetchVec(uProj, base + i)[c];
+      for (int j = 0; j < ${P}; j++) lp += w[j] * fetchVec(uProj, base + (j + 1) * ${n} + i)[c];
+      s += uLobe[i] * y[i] * lp;
+    }
+    b[c] = s;
+  }
+  b *= uKs;
+${nd ? `  if (uKd != 0.0) {
+    vec3 d = vec3(0.0);
+    int db = gl_VertexID * ${nd};
+    for (int i = 0; i < ${nd}; i++) d += fetchVec(uTransfer, db + i).rgb * uDiffuseLight[i];
+    b += uKd * d;
+  }` : ""}
+  vColor = b;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+  const fs = FS_HEAD + ENCODE_GLSL + `
+in vec3 vColor;
+void main() {
+  if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  fragColor = vec4(encodeOutput(vColor), 1.0);
+}`;
+  const u: Record<string, THREE.IUniform> = {
+    ...commonUniforms(),
+    uProj: { value: null }, uAssign: { value: null }, uWeights: { value: null },
+    uLobe: { value: new Float32Array(n) }, uEye: { value: new THREE.Vector3() }, uKs: { value: 1 },
+  };
+  if (nd) Object.assign(u, { uTransfer: { value: null }, uDiffuseLight: { value: new Float32Array(3 * nd) }, uKd: { value: 0 } });
+  return material(vs, fs, u);
+}
+
+/**
+ * SH reflection map (Ramamoorthi & Hanrahan 2002), per pixel: a port of
+ * crates/glossy/src/shrm.rs `Shrm::shade_into` at (Rᵀn, Rᵀv) (a rotated environment is the same
+ * map seen with the normal and view turned back). The axis d (N, or R = 2(N·V)N − V) has polar
+ * angles (α, β), frame x' = (cosα cosβ, cosα sinβ, −sinα), y' = (−sinβ, cosβ, 0); the view
+ * coordinate u (V, or N in the reflection-normal frame) in that frame is ω_o = (u·x', u·y', u·d);
+ * B = Σ_corners w Σ_i y_i(ω_o) B_i, bilinear on the (α, β) grid: rows α_j = πj/(rows−1)
+ * (clamped, j0 ≤ rows−2), columns β_k = 2πk/cols (wrapped). `uShrm`: record
+ * (row·cols + col)·nq + i, rgb = channels (one channel repeated).
+ */
+export function shrmMaterial(o: { viewLmax: number; rows: number; cols: number; channels: number; frame: "normal" | "reflection" | "reflection-normal" }): THREE.RawShaderMaterial {
+  const nq = (o.viewLmax + 1) ** 2;
+  const frame = o.frame === "normal" ? 0 : o.frame === "reflection" ? 1 : 2;
+  const vs = MESH_VS_HEAD + `
+out vec3 vNormal;
+out vec3 vPos;
+void main() {
+  vNormal = normal;
+  vPos = position;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
+in vec3 vNormal;
+in vec3 vPos;
+uniform highp sampler2D uShrm;
+uniform mat3 uLightRotT;  // Rᵀ, R the light rotation
+uniform vec3 uEye;
+const float PI = ${glslFloat(Math.PI)};
+const int ROWS = ${o.rows};
+const int COLS = ${o.cols};
+const int NQ = ${nq};
+void main() {
+  if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  vec3 n = uLightRotT * normalize(vNormal);
+  vec3 v = uLightRotT * normalize(uEye - vPos);
+  // lookup_axis
+  vec3 d = n;
+  ${frame !== 0 ? "d = normalize(2.0 * dot(n, v) * n - v);" : ""}
+  // axis_frame
+  float sa = length(d.xy);
+  float cb = 1.0, sb = 0.0;
+  if (sa > 0.0) { cb = d.x / sa; sb = d.y / sa; }
+  float ca = d.z;
+  float alpha = atan(sa, ca);
+  float beta = atan(sb, cb);
+  if (beta < 0.0) beta += 2.0 * PI;
+  vec3 xa = vec3(ca * cb, ca * sb, -sa);
+  vec3 ya = vec3(-sb, cb, 0.0);
+  // view_coordinate
+  vec3 u = ${frame === 2 ? "n" : "v"};
+  vec3 wo = vec3(dot(u, xa), dot(u, ya), dot(u, d));
+  float yb[${nq}];
+  shBasisView(wo, yb);
+  float fy = clamp(alpha / PI * float(ROWS - 1), 0.0, float(ROWS - 1));
+  int j0 = min(int(floor(fy)), ROWS - 2);
+  float ty = fy - float(j0);
+  float fx = beta / (2.0 * PI) * float(COLS);
+  float fxf = floor(fx);
+  float tx = fx - fxf;
+  int k0 = int(fxf) % COLS;
+  if (k0 < 0) k0 += COLS;
+  int k1 = (k0 + 1) % COLS;
+  vec3 outv = vec3(0.0);
+  for (int cj = 0; cj < 2; cj++) {
+    int j = j0 + cj;
+    float wj = cj == 0 ? 1.0 - ty : ty;
+    for (int ck = 0; ck < 2; ck++) {
+      int k = ck == 0 ? k0 : k1;
+      float w = wj * (ck == 0 ? 1.0 - tx : tx);
+      int base = (j * COLS + k) * NQ;
+      vec3 s = vec3(0.0);
+      for (int i = 0; i < NQ; i++) s += yb[i] * fetchVec(uShrm, base + i).rgb;
+      outv += w * s;
+    }
+  }
+  fragColor = vec4(encodeOutput(outv), 1.0);
+}`;
+  return material(vs, fs, {
+    ...commonUniforms(), uShrm: { value: null }, uLightRotT: { value: new THREE.Matrix3() }, uEye: { value: new THREE.Vector3() },
+  });
+}
+
+/**
+ * The background, per pixel of a full-screen triangle: the ray direction of pixel centre
+ * (px, py) exactly as crates/render/src/perspective.rs (`dir = normalize(−w + x·t·aspect·u +
+ * y·t·v)`, x = 2(px+½)/W − 1, y = 1 − 2(py+½)/H; gl_FragCoord has y up, so y = 2·fragCoord.y/H − 1).
+ * kind 0: black; 1: the SH reconstruction Σ_i h_l L'_i y_i(d) (`uBgLight`, ringing and all);
+ * 2: the lat-long map at Rᵀd, bilinear as crates/maps `EnvMap::lookup` (a = atan2(x, −z),
+ * p = acos(y), fx = (a/π + 1)·W/2 − ½, fy = p/π·H − ½; x wraps, y clamps).
+ */
+export function backgroundMaterial(lmax: number): THREE.RawShaderMaterial {
+  const n = (lmax + 1) ** 2;
+  const vs = `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+  const fs = FS_HEAD + ENCODE_GLSL + shBasisGlsl(lmax) + `
+uniform int uKind;
+uniform vec2 uViewport;      // drawing buffer size, pixels
+uniform vec3 uCamU, uCamV, uCamW;  // image right, image up, backward (target → eye)
+uniform float uTanHalf, uAspect;
+uniform vec3 uBgLight[${n}];
+uniform highp sampler2D uEnv;
+uniform vec2 uEnvSize;      // map width, height (texels)
+uniform mat3 uLightRotT;
+const float PI = ${glslFloat(Math.PI)};
+vec3 envTexel(int x, int y) { return texelFetch(uEnv, ivec2(x, y), 0).rgb; }
+void main() {
+  if (uKind == 0) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  float x = (2.0 * gl_FragCoord.x / uViewport.x - 1.0) * uTanHalf * uAspect;
+  float yy = (2.0 * gl_FragCoord.y / uViewport.y - 1.0) * uTanHalf;
+  vec3 d = normalize(x * uCamU + yy * uCamV - uCamW);
+  vec3 c;
+  if (uKind == 1) {
+    float y[${n}];
+    shBasis(d, y);
+    c = vec3(0.0);
+    for (int i = 0; i < ${n}; i++) c += uBgLight[i] * y[i];
+  } else {
+    vec3 s = uLightRotT * d;
+    float a = atan(s.x, -s.z);
+    float p = acos(clamp(s.y, -1.0, 1.0));
+    int W = int(uEnvSize.x), H = int(uEnvSize.y);
+    float fx = (a / PI + 1.0) * 0.5 * float(W) - 0.5;
+    float fy = clamp(p / PI * float(H) - 0.5, 0.0, float(H - 1));
+    float x0f = floor(fx), y0f = floor(fy);
+    float ax = fx - x0f, ay = fy - y0f;
+    int x0 = int(x0f) % W; if (x0 < 0) x0 += W;
+    int x1 = (x0 + 1) % W;
+    int y0 = int(y0f);
+    int y1 = min(y0 + 1, H - 1);
+    vec3 ta = envTexel(x0, y0), tb = envTexel(x1, y0), tc = envTexel(x0, y1), td = envTexel(x1, y1);
+    vec3 top = ta + (tb - ta) * ax;
+    vec3 bot = tc + (td - tc) * ax;
+    c = top + (bot - top) * ay;
+  }
+  fragColor = vec4(encodeOutput(c), 1.0);
+}`;
+  const m = material(vs, fs, {
+    ...commonUniforms(),
+    uKind: { value: 0 }, uViewport: { value: new THREE.Vector2(1, 1) },
+    uCamU: { value: new THREE.Vector3(1, 0, 0) }, uCamV: { value: new THREE.Vector3(0, 1, 0) }, uCamW: { value: new THREE.Vector3(0, 0, 1) },
+    uTanHalf: { value: Math.tan(Math.PI / 12) }, uAspect: { value: 1 },
+    uBgLight: { value: new Float32Array(3 * n) }, uEnv: { value: null }, uEnvSize: { value: new THREE.Vector2(1, 1) },
+    uLightRotT: { value: new THREE.Matrix3() },
+  }, THREE.DoubleSide);
+  m.depthTest = false;
+  m.depthWrite = false;
+  return m;
+}

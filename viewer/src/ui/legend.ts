@@ -1,0 +1,35 @@
+/** One or two sentences per mode: which paper, what runs per vertex and what per pixel. */
+import type { Mode } from "../viewer";
+
+export const MODE_LABELS: Record<Mode, string> = {
+  irradiance: "Irradiance (SH, per pixel)",
+  unshadowed: "Diffuse PRT, unshadowed",
+  shadowed: "Diffuse PRT, shadowed",
+  interreflected: "Diffuse PRT, interreflected",
+  glossy: "Glossy PRT (CPCA)",
+  shrm: "SH reflection map",
+  environment: "Environment only",
+};
+
+export const MODE_LEGENDS: Record<Mode, string> = {
+  irradiance:
+    "Ramamoorthi & Hanrahan 2001, “An efficient representation for irradiance environment maps”: " +
+    "B = ρ/π Σ Â_l L_lm y_lm(n), evaluated per pixel at the interpolated normal (lmax 2 is the paper's nine terms). No shadows.",
+  unshadowed:
+    "Sloan, Kautz & Snyder 2002, “Precomputed radiance transfer”: per vertex B = ρ (T·L) with T the clamped cosine " +
+    "about the normal (no visibility), computed in the vertex shader; colours interpolated per pixel.",
+  shadowed:
+    "Sloan, Kautz & Snyder 2002: per vertex B = ρ (T·L), T the cosine-weighted visibility baked by ray tracing, " +
+    "fetched from a float texture in the vertex shader; colours interpolated per pixel.",
+  interreflected:
+    "Sloan, Kautz & Snyder 2002: the shadowed transfer plus diffuse interreflection, B = Σ_b ρ^(b+1) (T^b·L) per vertex " +
+    "(combined on the CPU when the albedo changes); colours interpolated per pixel.",
+  glossy:
+    "Sloan, Hall, Hart & Snyder 2003, “Clustered principal components”: per frame on the CPU each cluster's mean and PCA " +
+    "matrices times the light; per vertex a blend of pca+1 vectors gives the shadowed incident radiance, then a normalized " +
+    "Phong lobe about the reflected view. Per vertex, interpolated.",
+  shrm:
+    "Ramamoorthi & Hanrahan 2002, “Frequency space environment map rendering”: per pixel a bilinear fetch of (P_B+1)² " +
+    "coefficients on the (α, β) grid of the map's axis (N or R), dotted with the SH basis at the local view. Unshadowed.",
+  environment: "Only the environment, as the background: the map itself, or its SH reconstruction at the chosen lmax and window (ringing shows).",
+};

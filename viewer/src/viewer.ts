@@ -1,0 +1,559 @@
+/**
+ * The viewer core: one three.js WebGLRenderer (WebGL2, no tone mapping, no colour management:
+ * the shaders write sRGB-encoded values themselves), the mesh with one material per mode, a
+ * full-screen background, an OrbitControls camera, and the relighting state. Renders on demand.
+ */
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import type { Scene, SceneCamera } from "./scene";
+import {
+  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, type DiffuseKind,
+} from "./lighting";
+import {
+  backgroundMaterial, diffusePrtMaterial, glossyMaterial, irradianceMaterial, shrmMaterial,
+} from "./render/materials";
+import { floatArrayTexture, imageTexture, recordTexture, updateRecordTexture } from "./render/textures";
+import { parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
+import { autoExposure } from "./sh/window";
+
+export const MODES = ["irradiance", "unshadowed", "shadowed", "interreflected", "glossy", "shrm", "environment"] as const;
+export type Mode = (typeof MODES)[number];
+export const BACKGROUNDS = ["env", "sh", "black"] as const;
+export type Background = (typeof BACKGROUNDS)[number];
+
+const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+/** Rolling average of the last frames' measured times. */
+class Rolling {
+  private v: number[] = [];
+  constructor(private readonly size = 30) {}
+  push(x: number): void {
+    this.v.push(x);
+    if (this.v.length > this.size) this.v.shift();
+  }
+  get mean(): number {
+    return this.v.length ? this.v.reduce((a, b) => a + b, 0) / this.v.length : 0;
+  }
+  get last(): number {
+    return this.v.length ? this.v[this.v.length - 1] : 0;
+  }
+}
+
+export class Viewer {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly canvas: HTMLCanvasElement;
+  readonly camera: THREE.PerspectiveCamera;
+  controls: OrbitControls;
+  readonly scene: Scene;
+
+  // --- state (see state())
+  mode: Mode;
+  /** The user's lmax, or null: the mode's default (irradiance 2, PRT the transfer's, else the light's). */
+  lmaxChoice: number | null = null;
+  windowName = "none";
+  private windowSpec: WindowSpec = { kind: "fixed", window: { family: "none" } };
+  /** Exposure in stops, or null: automatic (log2(0.4 / mean luminance) of the current light). */
+  exposureChoice: number | null = null;
+  /** Constant albedo, or null: the mesh's vertex colours (else 1). */
+  albedoChoice: number[] | null = null;
+  background: Background;
+  /** Light rotation R, row-major 3×3: the environment turned by R. */
+  readonly lightRotation = Float64Array.from(IDENTITY);
+  /** Glossy: weights of the Phong (ks) and shadowed diffuse (kd) terms. */
+  ks = 1;
+  kd = 0;
+  /** The light: the scene's, or a dropped probe's. */
+  light: RotatedLight;
+  lightAutoExposure: number;
+  lightSource: string;
+  /** True once a dropped probe replaced the scene's light (the SHRM still shows the original). */
+  probeLoaded = false;
+  error = "";
+  readonly frameTimes = new Rolling(30);
+
+  // --- GPU objects
+  private readonly glScene = new THREE.Scene();
+  private readonly mesh: THREE.Mesh;
+  private readonly geometry: THREE.BufferGeometry;
+  private readonly albedoAttr: THREE.BufferAttribute;
+  private readonly bgMesh: THREE.Mesh;
+  private readonly bgMat: THREE.RawShaderMaterial;
+  private readonly materials = new Map<string, THREE.RawShaderMaterial>();
+  private transferTex: THREE.DataTexture | null = null;
+  /** Which diffuse mode `transferTex` holds ("" after an albedo change: rebuild). */
+  private transferKey = "";
+  private glossyDiffuseFresh = false;
+  private glossyProj: Float32Array | null = null;
+  private glossyProjTex: THREE.DataTexture | null = null;
+  private glossyAssignTex: THREE.DataTexture | null = null;
+  private glossyWeightsTex: THREE.DataTexture | null = null;
+  private glossyDiffuseTex: THREE.DataTexture | null = null;
+  private shrmTex: THREE.DataTexture | null = null;
+  private envTex: THREE.DataTexture | null = null;
+  private dirty = true;
+  private rafPending = false;
+  /** Called after every drawn frame (the panel's readouts). */
+  onFrame: (() => void) | null = null;
+
+  constructor(container: HTMLElement, scene: Scene, opts: { mode?: Mode; width?: number; height?: number }) {
+    this.scene = scene;
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true, alpha: false, powerPreference: "high-performance" });
+    this.renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+    this.renderer.toneMapping = THREE.NoToneMapping;
+    this.renderer.setPixelRatio(opts.width ? 1 : Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(0x000000, 1);
+    this.canvas = this.renderer.domElement;
+    container.appendChild(this.canvas);
+
+    this.mode = opts.mode && this.modeAvailable(opts.mode) ? opts.mode : "irradiance";
+    this.background = scene.light.background ? "env" : "sh";
+    this.light = new RotatedLight(scene.light.coeffs, scene.light.lmax);
+    this.lightAutoExposure = scene.light.autoExposure;
+    this.lightSource = scene.sources.light || "scene light";
+
+    // Mesh
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(scene.positions, 3));
+    g.setAttribute("normal", new THREE.BufferAttribute(scene.normals, 3));
+    this.albedoAttr = new THREE.BufferAttribute(new Float32Array(3 * scene.vertices), 3);
+    g.setAttribute("albedo", this.albedoAttr);
+    g.setIndex(new THREE.BufferAttribute(scene.indices, 1));
+    g.computeBoundingSphere();
+    this.geometry = g;
+    this.mesh = new THREE.Mesh(g, irradianceMaterial(0));
+    this.mesh.frustumCulled = false;
+    this.glScene.add(this.mesh);
+    this.fillAlbedo();
+
+    // Background: one full-screen triangle drawn first, no depth.
+    const bg = new THREE.BufferGeometry();
+    bg.setAttribute("position", new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
+    this.bgMat = backgroundMaterial(this.light.lmax);
+    this.bgMesh = new THREE.Mesh(bg, this.bgMat);
+    this.bgMesh.frustumCulled = false;
+    this.bgMesh.renderOrder = -1;
+    this.glScene.add(this.bgMesh);
+    if (scene.light.background) {
+      const b = scene.light.background;
+      this.envTex = imageTexture(b.data, b.width, b.height);
+    }
+
+    this.camera = new THREE.PerspectiveCamera(30, 1, 0.01, 100);
+    this.controls = this.makeControls(scene.camera);
+    this.setCamera(scene.camera);
+    const w = opts.width ?? Math.max(1, container.clientWidth);
+    const h = opts.height ?? Math.max(1, container.clientHeight);
+    this.setSize(w, h);
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Availability and effective settings
+
+  modeAvailable(m: Mode): boolean {
+    const s = this.scene;
+    switch (m) {
+      case "irradiance":
+      case "environment":
+        return true;
+      case "unshadowed":
+      case "shadowed":
+      case "interreflected":
+        return hasDiffuse(s.transfer, m);
+      case "glossy":
+        return !!s.glossy;
+      case "shrm":
+        return !!s.shrm;
+    }
+  }
+
+  /** Why a mode is unavailable (for the panel). */
+  modeUnavailableReason(m: Mode): string {
+    if (this.modeAvailable(m)) return "";
+    if (m === "glossy") return "the scene has no glossy (CPCA) transfer";
+    if (m === "shrm") return "the scene has no SH reflection map";
+    return `the scene has no ${m} transfer`;
+  }
+
+  /** The highest lmax the current mode can use. */
+  maxLmax(): number {
+    const s = this.scene;
+    switch (this.mode) {
+      case "unshadowed":
+      case "shadowed":
+      case "interreflected":
+        return Math.min(s.transfer!.lmax, this.light.lmax);
+      case "glossy":
+        return Math.min(s.glossy!.lmax, this.light.lmax);
+      default:
+        return Math.min(GPU_MAX_LMAX, this.light.lmax);
+    }
+  }
+
+  /** The lmax in use: the user's choice clamped to the mode's range, else the mode's default. */
+  lmax(): number {
+    const max = this.maxLmax();
+    if (this.lmaxChoice !== null) return Math.max(0, Math.min(this.lmaxChoice, max));
+    return this.mode === "irradiance" ? Math.min(2, max) : max;
+  }
+
+  /** The window at the current lmax (a bare family name resolves to its default there). */
+  window(): Window {
+    if (this.windowSpec.kind === "dering") return { family: "none" };
+    return resolveWindow(this.windowSpec, this.lmax());
+  }
+
+  exposure(): number {
+    return this.exposureChoice ?? this.lightAutoExposure;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Setters (each marks the frame dirty)
+
+  setMode(m: string): void {
+    if (!(MODES as readonly string[]).includes(m)) throw new Error(`unknown mode "${m}" (use ${MODES.join(", ")})`);
+    const mode = m as Mode;
+    if (!this.modeAvailable(mode)) throw new Error(`mode ${m} is not available: ${this.modeUnavailableReason(mode)}`);
+    this.mode = mode;
+    this.invalidate();
+  }
+
+  setLmax(l: number | null): void {
+    if (l !== null && (!Number.isInteger(l) || l < 0)) throw new Error(`lmax ${l} must be a whole number ≥ 0`);
+    this.lmaxChoice = l;
+    this.invalidate();
+  }
+
+  setWindow(name: string): void {
+    const spec = parseWindowSpec(name);
+    if (spec.kind === "dering") throw new Error(`window "${name}": deringing is not available in the viewer (use a fixed window, e.g. hanning or laplacian:lambda=0.001)`);
+    resolveWindow(spec, 2); // validate
+    this.windowSpec = spec;
+    this.windowName = name.trim();
+    this.invalidate();
+  }
+
+  setExposure(stops: number | null): void {
+    if (stops !== null && !Number.isFinite(stops)) throw new Error(`exposure ${stops} must be a finite number of stops (or null: automatic)`);
+    this.exposureChoice = stops;
+    this.invalidate();
+  }
+
+  setAlbedo(rgb: number[] | null): void {
+    if (rgb !== null) {
+      if (!Array.isArray(rgb) || (rgb.length !== 3 && rgb.length !== 1) || rgb.some((v) => !Number.isFinite(v) || v < 0)) {
+        throw new Error(`albedo ${JSON.stringify(rgb)}: give [r, g, b] (finite, ≥ 0)`);
+      }
+      if (rgb.length === 1) rgb = [rgb[0], rgb[0], rgb[0]];
+    }
+    this.albedoChoice = rgb ? rgb.slice() : null;
+    this.fillAlbedo();
+    this.transferKey = "";
+    this.glossyDiffuseFresh = false;
+    this.invalidate();
+  }
+
+  setBackground(b: string): void {
+    if (!(BACKGROUNDS as readonly string[]).includes(b)) throw new Error(`unknown background "${b}" (use env, sh or black)`);
+    this.background = b as Background;
+    this.invalidate();
+  }
+
+  setLightRotation(r: ArrayLike<number>): void {
+    for (let i = 0; i < 9; i++) this.lightRotation[i] = r[i];
+    this.invalidate();
+  }
+
+  setLight(coeffs: ArrayLike<number>, lmax: number, source: string): void {
+    this.light = new RotatedLight(coeffs, lmax);
+    this.lightAutoExposure = autoExposure(this.light.base, 3);
+    this.lightSource = source;
+    this.probeLoaded = true;
+    this.invalidate();
+  }
+
+  setCamera(c: SceneCamera): void {
+    const ok = (v: unknown, n: number) => Array.isArray(v) && v.length === n && v.every((x) => Number.isFinite(x));
+    if (!c || !ok(c.eye, 3) || !ok(c.target, 3) || !ok(c.up, 3) || !Number.isFinite(c.fov) || !(c.fov > 0 && c.fov < 180)) {
+      throw new Error("camera: give {eye: [x,y,z], target: [x,y,z], up: [x,y,z], fov: degrees in (0, 180)}");
+    }
+    const upChanged = !this.camera.up.equals(new THREE.Vector3(c.up[0], c.up[1], c.up[2]));
+    this.camera.position.set(c.eye[0], c.eye[1], c.eye[2]);
+    this.camera.up.set(c.up[0], c.up[1], c.up[2]);
+    this.camera.fov = c.fov;
+    this.camera.lookAt(c.target[0], c.target[1], c.target[2]);
+    if (upChanged) {
+      // OrbitControls fixes its orbit axis from camera.up at construction.
+      this.controls.dispose();
+      this.controls = this.makeControls(c);
+    }
+    this.controls.target.set(c.target[0], c.target[1], c.target[2]);
+    this.controls.update();
+    this.camera.lookAt(c.target[0], c.target[1], c.target[2]);
+    this.invalidate();
+  }
+
+  cameraState(): SceneCamera {
+    const t = this.controls.target;
+    return { eye: this.camera.position.toArray(), target: [t.x, t.y, t.z], up: this.camera.up.toArray(), fov: this.camera.fov };
+  }
+
+  setSize(w: number, h: number): void {
+    if (!(w >= 1 && h >= 1)) throw new Error(`size ${w}×${h}: at least 1×1`);
+    this.renderer.setSize(Math.round(w), Math.round(h), true);
+    this.camera.aspect = w / h;
+    this.invalidate();
+  }
+
+  private makeControls(c: SceneCamera): OrbitControls {
+    this.camera.up.set(c.up[0], c.up[1], c.up[2]);
+    const ctl = new OrbitControls(this.camera, this.canvas);
+    ctl.enablePan = false; // right button and shift+drag rotate the light instead
+    ctl.enableDamping = false;
+    ctl.mouseButtons = { LEFT: THREE.MOUSE.ROTATE, MIDDLE: THREE.MOUSE.DOLLY, RIGHT: null as unknown as THREE.MOUSE };
+    ctl.addEventListener("change", () => this.invalidate());
+    return ctl;
+  }
+
+  // ------------------------------------------------------------------------------------------
+  // Frame
+
+  /** Mark the frame out of date; draw at the next animation frame. */
+  invalidate(): void {
+    this.dirty = true;
+    if (!this.rafPending) {
+      this.rafPending = true;
+      requestAnimationFrame(() => {
+        this.rafPending = false;
+        if (this.dirty) this.render();
+      });
+    }
+  }
+
+  private fillAlbedo(): void {
+    const a = this.albedoAttr.array as Float32Array;
+    const V = this.scene.vertices;
+    if (this.albedoChoice) {
+      for (let v = 0; v < V; v++) a.set(this.albedoChoice, 3 * v);
+    } else if (this.scene.albedo) {
+      a.set(this.scene.albedo);
+    } else {
+      a.fill(1);
+    }
+    this.albedoAttr.needsUpdate = true;
+  }
+
+  private materialFor(key: string, make: () => THREE.RawShaderMaterial): THREE.RawShaderMaterial {
+    let m = this.materials.get(key);
+    if (!m) {
+      m = make();
+      this.materials.set(key, m);
+    }
+    return m;
+  }
+
+  /** Update the uniforms and textures of the current mode; return its material (null: no mesh). */
+  private prepareMesh(gain: number): THREE.RawShaderMaterial | null {
+    const s = this.scene;
+    const lmax = this.lmax();
+    const h = windowFactors(this.window(), lmax);
+    switch (this.mode) {
+      case "environment":
+        return null;
+      case "irradiance": {
+        const L = Math.min(GPU_MAX_LMAX, this.light.lmax);
+        const m = this.materialFor(`irradiance:${L}`, () => irradianceMaterial(L));
+        bandScaled(this.light, lmax, (L + 1) ** 2, h, lambertBandGains(lmax), m.uniforms.uIrr.value);
+        m.uniforms.uExposureGain.value = gain;
+        return m;
+      }
+      case "unshadowed":
+      case "shadowed":
+      case "interreflected": {
+        const t = s.transfer!;
+        const m = this.materialFor(`diffuse:${t.lmax}`, () => diffusePrtMaterial(t.lmax));
+        const key = `${this.mode}`;
+        if (this.transferKey !== key || !this.transferTex) {
+          const data = effectiveTransfer(t, this.mode as DiffuseKind, this.albedoAttr.array as Float32Array, s.vertices);
+          if (this.transferTex && (this.transferTex.image.data as Float32Array).length >= data.length) updateRecordTexture(this.transferTex, data);
+          else {
+            this.transferTex?.dispose();
+            this.transferTex = recordTexture(data, s.vertices * (t.lmax + 1) ** 2);
+          }
+          this.transferKey = key;
+        }
+        m.uniforms.uTransfer.value = this.transferTex;
+        bandScaled(this.light, lmax, (t.lmax + 1) ** 2, h, null, m.uniforms.uLight.value);
+        m.uniforms.uExposureGain.value = gain;
+        return m;
+      }
+      case "glossy": {
+        const g = s.glossy!;
+        const diffuse = this.kd !== 0 && hasDiffuse(s.transfer, "shadowed") ? s.transfer!.lmax : null;
+        const m = this.materialFor(`glossy:${diffuse}`, () => glossyMaterial({ lmax: g.lmax, pca: g.pca, channels: g.channels, diffuseLmax: diffuse }));
+        if (!this.glossyAssignTex) {
+          this.glossyAssignTex = floatArrayTexture(g.assignment);
+          this.glossyWeightsTex = floatArrayTexture(g.weights);
+          this.glossyProj = new Float32Array(g.clusters * (1 + g.pca) * g.n * 4);
+          this.glossyProjTex = recordTexture(this.glossyProj, g.clusters * (1 + g.pca) * g.n);
+        }
+        const lp = bandScaled(this.light, lmax, g.n, h, null, new Float32Array(3 * g.n));
+        cpcaProject(g, lp, this.glossyProj!);
+        updateRecordTexture(this.glossyProjTex!, this.glossyProj!);
+        const lobe = m.uniforms.uLobe.value as Float32Array;
+        for (let l = 0; l <= g.lmax; l++) for (let i = l * l; i < (l + 1) ** 2; i++) lobe[i] = g.factors[l];
+        Object.assign(m.uniforms.uProj, { value: this.glossyProjTex });
+        m.uniforms.uAssign.value = this.glossyAssignTex;
+        m.uniforms.uWeights.value = this.glossyWeightsTex;
+        m.uniforms.uEye.value.copy(this.camera.position);
+        m.uniforms.uKs.value = this.ks;
+        if (diffuse !== null) {
+          const t = s.transfer!;
+          if (!this.glossyDiffuseFresh || !this.glossyDiffuseTex) {
+            this.glossyDiffuseTex?.dispose();
+            this.glossyDiffuseTex = recordTexture(effectiveTransfer(t, "shadowed", this.albedoAttr.array as Float32Array, s.vertices), s.vertices * (t.lmax + 1) ** 2);
+            this.glossyDiffuseFresh = true;
+          }
+          m.uniforms.uTransfer.value = this.glossyDiffuseTex;
+          bandScaled(this.light, Math.min(lmax, t.lmax), (t.lmax + 1) ** 2, windowFactors(this.window(), t.lmax), null, m.uniforms.uDiffuseLight.value);
+          m.uniforms.uKd.value = this.kd;
+        }
+        m.uniforms.uExposureGain.value = gain;
+        return m;
+      }
+      case "shrm": {
+        const r = s.shrm!;
+        const m = this.materialFor("shrm", () => shrmMaterial({ viewLmax: r.viewLmax, rows: r.rows, cols: r.cols, channels: r.channels, frame: r.frame }));
+        if (!this.shrmTex) {
+          const nq = (r.viewLmax + 1) ** 2;
+          const recs = r.rows * r.cols * nq;
+          const rgba = new Float32Array(recs * 4);
+          for (let k = 0; k < recs; k++) {
+            for (let c = 0; c < 3; c++) rgba[4 * k + c] = r.data[k * r.channels + (r.channels === 1 ? 0 : c)];
+          }
+          this.shrmTex = recordTexture(rgba, recs);
+        }
+        m.uniforms.uShrm.value = this.shrmTex;
+        setTransposed(m.uniforms.uLightRotT.value, this.lightRotation);
+        m.uniforms.uEye.value.copy(this.camera.position);
+        m.uniforms.uExposureGain.value = gain;
+        return m;
+      }
+    }
+  }
+
+  private prepareBackground(gain: number): void {
+    const u = this.bgMat.uniforms;
+    u.uExposureGain.value = gain;
+    let kind = this.background === "black" ? 0 : this.background === "sh" ? 1 : 2;
+    if (kind === 2 && (!this.envTex || this.probeLoaded)) kind = 1; // no map (or it belongs to the old light): its SH
+    u.uKind.value = kind;
+    const lmax = this.lmax();
+    const n = (this.light.lmax + 1) ** 2;
+    bandScaled(this.light, lmax, n, windowFactors(this.window(), lmax), null, u.uBgLight.value);
+    const size = new THREE.Vector2();
+    this.renderer.getDrawingBufferSize(size);
+    u.uViewport.value.copy(size);
+    this.camera.updateMatrixWorld();
+    const e = this.camera.matrixWorld.elements; // column-major: columns x (u), y (v), z (w)
+    u.uCamU.value.set(e[0], e[1], e[2]).normalize();
+    u.uCamV.value.set(e[4], e[5], e[6]).normalize();
+    u.uCamW.value.set(e[8], e[9], e[10]).normalize();
+    u.uTanHalf.value = Math.tan((this.camera.fov * Math.PI) / 360);
+    u.uAspect.value = size.x / size.y;
+    if (this.envTex) {
+      u.uEnv.value = this.envTex;
+      u.uEnvSize.value.set(this.scene.light.background!.width, this.scene.light.background!.height);
+    }
+    setTransposed(u.uLightRotT.value, this.lightRotation);
+  }
+
+  private updateClipPlanes(): void {
+    const b = this.scene.bounds;
+    const c = new THREE.Vector3((b.min[0] + b.max[0]) / 2, (b.min[1] + b.max[1]) / 2, (b.min[2] + b.max[2]) / 2);
+    const r = 0.5 * Math.hypot(b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]) || 1;
+    const d = this.camera.position.distanceTo(c);
+    this.camera.near = Math.max(d - r, r * 1e-3) * 0.9;
+    this.camera.far = (d + r) * 1.1;
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** Draw one frame now; return its CPU+GPU time in ms (until gl.finish returns). */
+  render(): number {
+    const t0 = performance.now();
+    this.dirty = false;
+    try {
+      this.light.rotate(this.lightRotation);
+      const gain = Math.pow(2, this.exposure());
+      const m = this.prepareMesh(gain);
+      this.mesh.visible = m !== null;
+      if (m) this.mesh.material = m;
+      this.prepareBackground(gain);
+      this.updateClipPlanes();
+      this.renderer.render(this.glScene, this.camera);
+      this.renderer.getContext().finish();
+    } catch (e) {
+      this.error = (e as Error).message;
+      console.error(e);
+    }
+    const ms = performance.now() - t0;
+    this.frameTimes.push(ms);
+    this.onFrame?.();
+    return ms;
+  }
+
+  /** Compile every available mode's shaders (so a first switch does not stall). */
+  warmUp(): void {
+    const keep = this.mode;
+    for (const m of MODES) {
+      if (!this.modeAvailable(m)) continue;
+      this.mode = m;
+      const mat = this.prepareMesh(1);
+      if (mat) this.mesh.material = mat;
+      this.renderer.compile(this.glScene, this.camera);
+    }
+    this.mode = keep;
+  }
+
+  windowDescription(): string {
+    return windowToString(this.window());
+  }
+
+  state(): Record<string, unknown> {
+    const s = this.scene;
+    const gl = this.renderer.getContext();
+    return {
+      mode: this.mode,
+      lmax: this.lmax(),
+      lmaxChoice: this.lmaxChoice,
+      maxLmax: this.maxLmax(),
+      window: this.windowName,
+      windowResolved: this.windowDescription(),
+      exposure: this.exposure(),
+      exposureAuto: this.exposureChoice === null,
+      albedo: this.albedoChoice ?? (s.albedo ? "mesh" : [1, 1, 1]),
+      background: this.background,
+      lightRotation: Array.from(this.lightRotation),
+      lightSource: this.lightSource,
+      probeLoaded: this.probeLoaded,
+      camera: this.cameraState(),
+      size: [gl.drawingBufferWidth, gl.drawingBufferHeight],
+      vertices: s.vertices,
+      triangles: s.triangles,
+      coefficients: (this.lmax() + 1) ** 2,
+      lightLmax: this.light.lmax,
+      transferLmax: s.transfer?.lmax ?? null,
+      glossy: s.glossy ? { lmax: s.glossy.lmax, clusters: s.glossy.clusters, pca: s.glossy.pca, phong: s.glossy.phong } : null,
+      shrm: s.shrm ? { brdf: s.shrm.brdf, frame: s.shrm.frame, lmax: s.shrm.lmax, viewLmax: s.shrm.viewLmax } : null,
+      modes: MODES.filter((m) => this.modeAvailable(m)),
+      frameMs: this.frameTimes.mean,
+      lastFrameMs: this.frameTimes.last,
+      error: this.error,
+    };
+  }
+}
+
+/** Set a THREE.Matrix3 to Rᵀ of a row-major 3×3 R. */
+function setTransposed(m: THREE.Matrix3, r: ArrayLike<number>): void {
+  // Matrix3.set takes row-major arguments: row i of Rᵀ is column i of R.
+  m.set(r[0], r[3], r[6], r[1], r[4], r[7], r[2], r[5], r[8]);
+}
