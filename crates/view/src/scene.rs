@@ -143,6 +143,7 @@ pub struct Scene<'a> {
 }
 
 /// A checked scene in its two files.
+#[derive(Debug)]
 pub struct SceneFiles {
     pub json: Vec<u8>,
     pub bin: Vec<u8>,

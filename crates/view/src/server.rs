@@ -191,8 +191,16 @@ fn write_response(stream: &mut TcpStream, r: &Response, head_only: bool) -> io::
 fn read_head(stream: &mut TcpStream) -> Result<String, u16> {
     let mut buf = Vec::with_capacity(1024);
     let mut chunk = [0u8; 1024];
+    // One deadline for the whole head, so a client trickling bytes cannot hold a connection.
+    let start = std::time::Instant::now();
     loop {
+        if start.elapsed() > READ_TIMEOUT {
+            return Err(0);
+        }
         if let Some(end) = buf.windows(4).position(|w| w == b"\r\n\r\n") {
+            if end + 4 > MAX_REQUEST_BYTES {
+                return Err(431);
+            }
             buf.truncate(end + 4);
             return String::from_utf8(buf).map_err(|_| 400);
         }
@@ -217,7 +225,19 @@ fn handle(mut stream: TcpStream, routes: &Routes, port: u16) {
         Err(_) => (refuse(400, "the request is not UTF-8"), false),
     };
     let _ = write_response(&mut stream, &resp, head_only);
-    let _ = stream.shutdown(std::net::Shutdown::Both);
+    // Close our side first, then discard what the client may still be sending (an oversized
+    // request): closing a socket with unread input resets the connection, and the client would
+    // lose the refusal it has not read yet. Bounded in bytes and time.
+    let _ = stream.shutdown(std::net::Shutdown::Write);
+    let _ = stream.set_read_timeout(Some(Duration::from_millis(500)));
+    let mut sink = [0u8; 4096];
+    let mut drained = 0usize;
+    while drained < 1 << 20 {
+        match stream.read(&mut sink) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => drained += n,
+        }
+    }
 }
 
 /// A server bound to `127.0.0.1:port` (0: a free port).
@@ -316,9 +336,9 @@ mod tests {
         let ask = |req: &[u8]| -> String {
             let mut c = TcpStream::connect(addr).unwrap();
             c.write_all(req).unwrap();
-            let mut out = String::new();
-            c.read_to_string(&mut out).unwrap();
-            out
+            let mut out = Vec::new();
+            let _ = c.read_to_end(&mut out);
+            String::from_utf8_lossy(&out).into_owned()
         };
         let host = format!("Host: {addr}\r\n");
         let ok = ask(format!("GET /scene.json HTTP/1.1\r\n{host}\r\n").as_bytes());

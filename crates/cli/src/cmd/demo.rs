@@ -154,6 +154,10 @@ struct Demo {
     timings: Vec<(String, f64)>,
     summary: serde_json::Map<String, Value>,
     exposure: f32,
+    /// The interactive viewer's scene, written to DIR/viewer/.
+    viewer: Option<shlight_view::scene::SceneFiles>,
+    /// The output folder as given (for the page's instructions).
+    out_dir: String,
 }
 
 fn secs(t: Instant) -> f64 {
@@ -260,7 +264,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.out.exists() && !a.out.is_dir() {
         bail!("--out {}: exists and is not a folder", a.out.display());
     }
-    let mut d = Demo { t0: Instant::now(), files: Vec::new(), sections: Vec::new(), timings: Vec::new(), summary: Default::default(), exposure: 0.0 };
+    let mut d = Demo { t0: Instant::now(), files: Vec::new(), sections: Vec::new(), timings: Vec::new(), summary: Default::default(), exposure: 0.0, viewer: None, out_dir: a.out.display().to_string() };
     d.progress(&format!("shlight demo{} → {}", if s.quick { " --quick" } else { "" }, a.out.display()));
 
     // ---- 1. The probe and its reconstructions -------------------------------------------------
@@ -586,6 +590,30 @@ pub fn run(a: Args) -> Result<()> {
     );
     d.sections.push(sec);
 
+    // ---- 7. The interactive viewer -------------------------------------------------------------
+    d.progress("building the interactive viewer's scene");
+    let t = Instant::now();
+    let scene = crate::cmd::view::build_scene(&crate::cmd::view::SceneOptions {
+        input: data.join(MESH),
+        mesh: None,
+        light: probe_path.clone(),
+        layout: None,
+        sanitize: false,
+        mode: "interreflected".into(),
+        lmax: s.prt_lmax,
+        samples: s.samples.min(256),
+        bounces: s.bounces,
+        seed: 1,
+        glossy: Some(crate::cmd::view::GlossyOptions { lmax: 4, phong: s.phong, clusters: 32, pca: 6 }),
+        brdf: Some(crate::cmd::render::DEFAULT_BRDF.into()),
+        backend: shlight_geometry::Backend::default(),
+        weld: false,
+        quiet: true,
+    })?;
+    let t_view = secs(t);
+    d.time("build the viewer's scene (bakes, CPCA, reflection map)", t_view);
+    d.viewer = Some(scene);
+
     // ---- The page ------------------------------------------------------------------------------
     let total = secs(d.t0);
     d.summary.insert("quick".into(), json!(s.quick));
@@ -596,6 +624,9 @@ pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(a.out.join("img")).with_context(|| format!("cannot create {}", a.out.join("img").display()))?;
     for (rel, bytes) in &d.files {
         write_output(Some(&a.out.join(rel)), bytes)?;
+    }
+    if let Some(scene) = &d.viewer {
+        shlight_view::write_folder(&a.out.join("viewer"), scene).map_err(|e| anyhow!("{e}"))?;
     }
     write_output(Some(&a.out.join("summary.json")), format!("{summary}\n").as_bytes())?;
     write_output(Some(&a.out.join("index.html")), html.as_bytes())?;
@@ -629,6 +660,16 @@ fn page(d: &Demo, s: &Settings, total: f64) -> String {
         if s.quick { " --quick" } else { "" },
         rayon::current_num_threads()
     );
+    if d.viewer.is_some() {
+        let _ = writeln!(
+            h,
+            "<p><b><a href=\"viewer/index.html\">Open the interactive viewer</a></b>: the same bunny and probe relit on the GPU \
+             (WebGL2) at frame rate, every mode below switchable live, the lighting turned with the mouse; drop your own \
+             .hdr/.exr/.pfm probe onto it. Browsers do not fetch files from <code>file://</code> pages: serve this folder, \
+             e.g. <code>python3 -m http.server -d {}</code>, or run <code>shlight view</code>.</p>",
+            esc(&d.out_dir)
+        );
+    }
     for sec in &d.sections {
         let _ = writeln!(h, "<h2>{}</h2>\n<p>{}</p>\n<div class=\"row\">", esc(&sec.title), esc(&sec.intro));
         for f in &sec.figures {
