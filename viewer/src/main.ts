@@ -152,7 +152,8 @@ async function loadProbe(file: File): Promise<void> {
     updateNote(v);
     v.render();
   } catch (e) {
-    const msg = `${file.name}: ${(e as Error).message}`;
+    const m = (e as Error).message;
+    const msg = m.startsWith(file.name) ? m : `${file.name}: ${m}`;
     panel?.showError(msg);
     throw new Error(msg);
   }
@@ -220,7 +221,8 @@ async function start(): Promise<void> {
   try {
     const scene = await loadScene();
     if (modeQ && !(MODES as readonly string[]).includes(modeQ)) throw new Error(`?mode=${modeQ}: unknown mode (use ${MODES.join(", ")})`);
-    const v = new Viewer(area, scene, { mode: (modeQ as Mode) || undefined, width: w, height: h });
+    const initial = modeQ || (scene.initialMode && (MODES as readonly string[]).includes(scene.initialMode) ? scene.initialMode : null);
+    const v = new Viewer(area, scene, { mode: (initial as Mode) || undefined, width: w, height: h });
     viewer = v;
     document.title = `shlight — ${scene.title}`;
     panel = new Panel(side, v, {
@@ -231,7 +233,10 @@ async function start(): Promise<void> {
       },
     });
     if (modeQ && v.mode !== modeQ) panel.showError(`?mode=${modeQ}: ${v.modeUnavailableReason(modeQ as Mode)}; showing ${v.mode}`);
-    v.onFrame = () => panel?.updateReadouts();
+    v.onFrame = () => {
+      panel?.updateReadouts();
+      updateNote(v);
+    };
     wireLightDrag(v, area);
     wireDrop();
     if (!(w && h)) {

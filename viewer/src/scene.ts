@@ -35,6 +35,8 @@ interface SceneJson {
     albedo: ArrayRef | null;
   };
   camera: SceneCamera | null;
+  /** Optional: how the page opens (`shlight view --mode`). */
+  initial?: { mode?: string } | null;
   light: {
     lmax: number;
     coeffs: ArrayRef;
@@ -123,6 +125,8 @@ export interface ShrmData {
 
 export interface Scene {
   title: string;
+  /** The mode the page opens in without ?mode= (scene.json `initial.mode`), if any. */
+  initialMode: string | null;
   sources: { mesh: string; light: string; bake: string | null };
   vertices: number;
   triangles: number;
@@ -262,6 +266,7 @@ export async function loadScene(base = ""): Promise<Scene> {
 
   return {
     title: j.title || "shlight scene",
+    initialMode: j.initial?.mode ?? null,
     sources: { mesh: j.sources?.mesh ?? "", light: j.sources?.light ?? "", bake: j.sources?.bake ?? null },
     vertices: V,
     triangles: j.mesh.triangles,

@@ -435,6 +435,7 @@ export class Viewer {
         m.uniforms.uShrm.value = this.shrmTex;
         setTransposed(m.uniforms.uLightRotT.value, this.lightRotation);
         m.uniforms.uEye.value.copy(this.camera.position);
+        this.setPixelRay(m.uniforms);
         m.uniforms.uExposureGain.value = gain;
         return m;
       }
@@ -450,6 +451,16 @@ export class Viewer {
     const lmax = this.lmax();
     const n = (this.light.lmax + 1) ** 2;
     bandScaled(this.light, lmax, n, windowFactors(this.window(), lmax), null, u.uBgLight.value);
+    this.setPixelRay(u);
+    if (this.envTex) {
+      u.uEnv.value = this.envTex;
+      u.uEnvSize.value.set(this.scene.light.background!.width, this.scene.light.background!.height);
+    }
+    setTransposed(u.uLightRotT.value, this.lightRotation);
+  }
+
+  /** The uniforms of the pixel-centre primary ray (render/glsl.ts PIXEL_RAY_GLSL). */
+  private setPixelRay(u: Record<string, THREE.IUniform>): void {
     const size = new THREE.Vector2();
     this.renderer.getDrawingBufferSize(size);
     u.uViewport.value.copy(size);
@@ -460,11 +471,6 @@ export class Viewer {
     u.uCamW.value.set(e[8], e[9], e[10]).normalize();
     u.uTanHalf.value = Math.tan((this.camera.fov * Math.PI) / 360);
     u.uAspect.value = size.x / size.y;
-    if (this.envTex) {
-      u.uEnv.value = this.envTex;
-      u.uEnvSize.value.set(this.scene.light.background!.width, this.scene.light.background!.height);
-    }
-    setTransposed(u.uLightRotT.value, this.lightRotation);
   }
 
   private updateClipPlanes(): void {

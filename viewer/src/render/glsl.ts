@@ -91,3 +91,20 @@ float fetchFloat(highp sampler2D t, int i) { return texelFetch(t, dataCoord(i >>
 `;
 
 export const PRECISION = `precision highp float;\nprecision highp int;\nprecision highp sampler2D;\n`;
+
+/**
+ * `vec3 pixelRay()`: the unit direction of the primary ray through this fragment's pixel centre,
+ * exactly as crates/render/src/perspective.rs `dir_in`: `normalize(−w + x·t·aspect·u + y·t·v)`,
+ * x = 2(px+½)/W − 1, y = 1 − 2(py+½)/H (row 0 at the top; gl_FragCoord has y up and holds the
+ * pixel centre, so y = 2·fragCoord.y/H − 1). (u, v, w): camera right, up, backward; t = tan(fov/2).
+ */
+export const PIXEL_RAY_GLSL = `
+uniform vec2 uViewport;            // drawing buffer size, pixels
+uniform vec3 uCamU, uCamV, uCamW;  // image right, image up, backward (target → eye), world
+uniform float uTanHalf, uAspect;   // tan(vertical fov / 2), width / height
+vec3 pixelRay() {
+  float x = (2.0 * gl_FragCoord.x / uViewport.x - 1.0) * uTanHalf * uAspect;
+  float y = (2.0 * gl_FragCoord.y / uViewport.y - 1.0) * uTanHalf;
+  return normalize(x * uCamU + y * uCamV - uCamW);
+}
+`;

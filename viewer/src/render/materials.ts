@@ -7,7 +7,7 @@
  * mesh is counter-clockwise seen from the front) are black in every mode, as `shlight render`.
  */
 import * as THREE from "three";
-import { ENCODE_GLSL, FETCH_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
+import { ENCODE_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
 
 const MESH_VS_HEAD = `
 in vec3 position;
@@ -31,6 +31,15 @@ function material(vs: string, fs: string, uniforms: Record<string, THREE.IUnifor
     depthTest: true,
     depthWrite: true,
   });
+}
+
+/** The uniforms of PIXEL_RAY_GLSL (set each frame by the viewer: `setPixelRay`). */
+export function pixelRayUniforms(): Record<string, THREE.IUniform> {
+  return {
+    uViewport: { value: new THREE.Vector2(1, 1) },
+    uCamU: { value: new THREE.Vector3(1, 0, 0) }, uCamV: { value: new THREE.Vector3(0, 1, 0) }, uCamW: { value: new THREE.Vector3(0, 0, 1) },
+    uTanHalf: { value: Math.tan(Math.PI / 12) }, uAspect: { value: 1 },
+  };
 }
 
 /** Uniforms every mesh and background material has. */
@@ -187,7 +196,7 @@ void main() {
   vPos = position;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
-  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
+  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
 in vec3 vNormal;
 in vec3 vPos;
 uniform highp sampler2D uShrm;
@@ -200,7 +209,8 @@ const int NQ = ${nq};
 void main() {
   if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
   vec3 n = uLightRotT * normalize(vNormal);
-  vec3 v = uLightRotT * normalize(uEye - vPos);
+  // The view: minus the pixel's primary ray (as the CPU's GBuffer), turned back by Rᵀ.
+  vec3 v = uLightRotT * -pixelRay();
   // lookup_axis
   vec3 d = n;
   ${frame !== 0 ? "d = normalize(2.0 * dot(n, v) * n - v);" : ""}
@@ -244,7 +254,7 @@ void main() {
   fragColor = vec4(encodeOutput(outv), 1.0);
 }`;
   return material(vs, fs, {
-    ...commonUniforms(), uShrm: { value: null }, uLightRotT: { value: new THREE.Matrix3() }, uEye: { value: new THREE.Vector3() },
+    ...commonUniforms(), ...pixelRayUniforms(), uShrm: { value: null }, uLightRotT: { value: new THREE.Matrix3() }, uEye: { value: new THREE.Vector3() },
   });
 }
 
@@ -261,11 +271,8 @@ export function backgroundMaterial(lmax: number): THREE.RawShaderMaterial {
   const vs = `
 in vec3 position;
 void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
-  const fs = FS_HEAD + ENCODE_GLSL + shBasisGlsl(lmax) + `
+  const fs = FS_HEAD + ENCODE_GLSL + PIXEL_RAY_GLSL + shBasisGlsl(lmax) + `
 uniform int uKind;
-uniform vec2 uViewport;      // drawing buffer size, pixels
-uniform vec3 uCamU, uCamV, uCamW;  // image right, image up, backward (target → eye)
-uniform float uTanHalf, uAspect;
 uniform vec3 uBgLight[${n}];
 uniform highp sampler2D uEnv;
 uniform vec2 uEnvSize;      // map width, height (texels)
@@ -274,9 +281,7 @@ const float PI = ${glslFloat(Math.PI)};
 vec3 envTexel(int x, int y) { return texelFetch(uEnv, ivec2(x, y), 0).rgb; }
 void main() {
   if (uKind == 0) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
-  float x = (2.0 * gl_FragCoord.x / uViewport.x - 1.0) * uTanHalf * uAspect;
-  float yy = (2.0 * gl_FragCoord.y / uViewport.y - 1.0) * uTanHalf;
-  vec3 d = normalize(x * uCamU + yy * uCamV - uCamW);
+  vec3 d = pixelRay();
   vec3 c;
   if (uKind == 1) {
     float y[${n}];
@@ -305,9 +310,7 @@ void main() {
 }`;
   const m = material(vs, fs, {
     ...commonUniforms(),
-    uKind: { value: 0 }, uViewport: { value: new THREE.Vector2(1, 1) },
-    uCamU: { value: new THREE.Vector3(1, 0, 0) }, uCamV: { value: new THREE.Vector3(0, 1, 0) }, uCamW: { value: new THREE.Vector3(0, 0, 1) },
-    uTanHalf: { value: Math.tan(Math.PI / 12) }, uAspect: { value: 1 },
+    ...pixelRayUniforms(), uKind: { value: 0 },
     uBgLight: { value: new Float32Array(3 * n) }, uEnv: { value: null }, uEnvSize: { value: new THREE.Vector2(1, 1) },
     uLightRotT: { value: new THREE.Matrix3() },
   }, THREE.DoubleSide);
