@@ -200,6 +200,16 @@ fn demo_writes_a_page_of_non_constant_images() {
         assert!(m > 1e-3 && m < 0.999, "{s}: blank (mean {m})");
         assert!(sd > 1e-3, "{s}: constant (std {sd})");
     }
+    // The interactive viewer page beside the report, linked from it, with its whole scene.
+    assert!(html.contains("href=\"viewer/index.html\""), "no link to the viewer");
+    for f in ["index.html", "viewer.js", "worker.js", "scene.json", "scene.bin"] {
+        assert!(out.join("viewer").join(f).is_file(), "viewer/{f} missing");
+    }
+    let scene: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("viewer/scene.json")).unwrap()).unwrap();
+    assert_eq!(scene["initial"]["mode"], "interreflected");
+    for part in ["transfer", "glossy", "shrm"] {
+        assert!(!scene[part].is_null(), "the demo's viewer has no {part}");
+    }
     let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["quick"], true);
     assert!(summary["timings"].as_array().unwrap().len() > 10);
