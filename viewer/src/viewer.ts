@@ -10,8 +10,9 @@ import {
   GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, type DiffuseKind,
 } from "./lighting";
 import {
-  backgroundMaterial, diffusePrtMaterial, glossyMaterial, irradianceMaterial, shrmMaterial,
+  backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, glossyMaterial, irradianceMaterial, shrmMaterial,
 } from "./render/materials";
+import { DATA_TEX_WIDTH } from "./render/glsl";
 import { floatArrayTexture, imageTexture, recordTexture, updateRecordTexture } from "./render/textures";
 import { parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
 import { autoExposure } from "./sh/window";
@@ -88,6 +89,16 @@ export class Viewer {
   private glossyAssignTex: THREE.DataTexture | null = null;
   private glossyWeightsTex: THREE.DataTexture | null = null;
   private glossyDiffuseTex: THREE.DataTexture | null = null;
+
+  /** Glossy: the de-indexed mesh (per corner: its triangle's vertex indices, a one-hot barycentric). */
+  private glossyGeometry: THREE.BufferGeometry | null = null;
+  /** Glossy pass 1 output: L'_p, one RGBA32F record per (vertex, coefficient). */
+  private glossyTarget: THREE.WebGLRenderTarget | null = null;
+  private glossyBlendScene: THREE.Scene | null = null;
+  private glossyBlendMat: THREE.RawShaderMaterial | null = null;
+  private glossyKey = "";
+  /** Incremented whenever the light is replaced (a probe drop). */
+  private lightSerial = 0;
   private shrmTex: THREE.DataTexture | null = null;
   private envTex: THREE.DataTexture | null = null;
   private dirty = true;
@@ -267,6 +278,7 @@ export class Viewer {
     this.light = new RotatedLight(coeffs, lmax);
     this.lightAutoExposure = autoExposure(this.light.base, 3);
     this.lightSource = source;
+    this.lightSerial++;
     this.probeLoaded = true;
     this.invalidate();
   }
@@ -389,23 +401,18 @@ export class Viewer {
       case "glossy": {
         const g = s.glossy!;
         const diffuse = this.kd !== 0 && hasDiffuse(s.transfer, "shadowed") ? s.transfer!.lmax : null;
-        const m = this.materialFor(`glossy:${diffuse}`, () => glossyMaterial({ lmax: g.lmax, pca: g.pca, channels: g.channels, diffuseLmax: diffuse }));
-        if (!this.glossyAssignTex) {
-          this.glossyAssignTex = floatArrayTexture(g.assignment);
-          this.glossyWeightsTex = floatArrayTexture(g.weights);
-          this.glossyProj = new Float32Array(g.clusters * (1 + g.pca) * g.n * 4);
-          this.glossyProjTex = recordTexture(this.glossyProj, g.clusters * (1 + g.pca) * g.n);
+        const m = this.materialFor(`glossy:${diffuse}`, () => glossyMaterial({ lmax: g.lmax, diffuseLmax: diffuse }));
+        // Pass 1 only when the lighting changed: P_kj = M_kj L' on the CPU, then L'_p per vertex.
+        const key = `${this.lightSerial}|${Array.from(this.lightRotation).join(",")}|${lmax}|${Array.from(h).join(",")}`;
+        if (key !== this.glossyKey) {
+          this.updateGlossyRadiance(bandScaled(this.light, lmax, g.n, h, null, new Float32Array(3 * g.n)));
+          this.glossyKey = key;
         }
-        const lp = bandScaled(this.light, lmax, g.n, h, null, new Float32Array(3 * g.n));
-        cpcaProject(g, lp, this.glossyProj!);
-        updateRecordTexture(this.glossyProjTex!, this.glossyProj!);
         const lobe = m.uniforms.uLobe.value as Float32Array;
         for (let l = 0; l <= g.lmax; l++) for (let i = l * l; i < (l + 1) ** 2; i++) lobe[i] = g.factors[l];
-        Object.assign(m.uniforms.uProj, { value: this.glossyProjTex });
-        m.uniforms.uAssign.value = this.glossyAssignTex;
-        m.uniforms.uWeights.value = this.glossyWeightsTex;
-        m.uniforms.uEye.value.copy(this.camera.position);
+        m.uniforms.uLp.value = this.glossyTarget!.texture;
         m.uniforms.uKs.value = this.ks;
+        this.setPixelRay(m.uniforms);
         if (diffuse !== null) {
           const t = s.transfer!;
           if (!this.glossyDiffuseFresh || !this.glossyDiffuseTex) {
@@ -459,6 +466,71 @@ export class Viewer {
     setTransposed(u.uLightRotT.value, this.lightRotation);
   }
 
+  /** The de-indexed mesh of the glossy mode (built on first use). */
+  private glossyMesh(): THREE.BufferGeometry {
+    if (this.glossyGeometry) return this.glossyGeometry;
+    const s = this.scene;
+    const corners = 3 * s.triangles;
+    const pos = new Float32Array(3 * corners), nrm = new Float32Array(3 * corners);
+    const tri = new Float32Array(3 * corners), bary = new Float32Array(3 * corners), vert = new Float32Array(corners);
+    for (let t = 0; t < s.triangles; t++) {
+      for (let k = 0; k < 3; k++) {
+        const c = 3 * t + k;
+        const v = s.indices[c];
+        for (let a = 0; a < 3; a++) {
+          pos[3 * c + a] = s.positions[3 * v + a];
+          nrm[3 * c + a] = s.normals[3 * v + a];
+          tri[3 * c + a] = s.indices[3 * t + a];
+        }
+        bary[3 * c + k] = 1;
+        vert[c] = v;
+      }
+    }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+    g.setAttribute("normal", new THREE.BufferAttribute(nrm, 3));
+    g.setAttribute("tri", new THREE.BufferAttribute(tri, 3));
+    g.setAttribute("bary", new THREE.BufferAttribute(bary, 3));
+    g.setAttribute("vertex", new THREE.BufferAttribute(vert, 1));
+    this.glossyGeometry = g;
+    return g;
+  }
+
+  /**
+   * Glossy pass 1: per cluster on the CPU P_kj = M_kj L' (`light`: [n][3]), uploaded; then one
+   * draw into the L'_p target (render/materials.ts `cpcaBlendMaterial`).
+   */
+  private updateGlossyRadiance(light: Float32Array): void {
+    const g = this.scene.glossy!;
+    const V = this.scene.vertices;
+    if (!this.glossyBlendMat) {
+      this.glossyAssignTex = floatArrayTexture(g.assignment);
+      this.glossyWeightsTex = floatArrayTexture(g.weights);
+      this.glossyProj = new Float32Array(g.clusters * (1 + g.pca) * g.n * 4);
+      this.glossyProjTex = recordTexture(this.glossyProj, g.clusters * (1 + g.pca) * g.n);
+      const rows = Math.max(1, Math.ceil((V * g.n) / DATA_TEX_WIDTH));
+      this.glossyTarget = new THREE.WebGLRenderTarget(DATA_TEX_WIDTH, rows, {
+        type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter,
+        depthBuffer: false, stencilBuffer: false, generateMipmaps: false,
+      });
+      this.glossyTarget.texture.colorSpace = THREE.NoColorSpace;
+      this.glossyBlendMat = cpcaBlendMaterial({ n: g.n, pca: g.pca, channels: g.channels, vertices: V });
+      this.glossyBlendMat.uniforms.uAssign.value = this.glossyAssignTex;
+      this.glossyBlendMat.uniforms.uWeights.value = this.glossyWeightsTex;
+      this.glossyBlendMat.uniforms.uProj.value = this.glossyProjTex;
+      this.glossyBlendScene = new THREE.Scene();
+      const tri = new THREE.Mesh(this.bgMesh.geometry, this.glossyBlendMat);
+      tri.frustumCulled = false;
+      this.glossyBlendScene.add(tri);
+    }
+    cpcaProject(g, light, this.glossyProj!);
+    updateRecordTexture(this.glossyProjTex!, this.glossyProj!);
+    const prev = this.renderer.getRenderTarget();
+    this.renderer.setRenderTarget(this.glossyTarget);
+    this.renderer.render(this.glossyBlendScene!, this.camera);
+    this.renderer.setRenderTarget(prev);
+  }
+
   /** The uniforms of the pixel-centre primary ray (render/glsl.ts PIXEL_RAY_GLSL). */
   private setPixelRay(u: Record<string, THREE.IUniform>): void {
     const size = new THREE.Vector2();
@@ -493,6 +565,7 @@ export class Viewer {
       const m = this.prepareMesh(gain);
       this.mesh.visible = m !== null;
       if (m) this.mesh.material = m;
+      this.mesh.geometry = this.mode === "glossy" ? this.glossyMesh() : this.geometry;
       this.prepareBackground(gain);
       this.updateClipPlanes();
       this.renderer.render(this.glScene, this.camera);
@@ -515,6 +588,7 @@ export class Viewer {
       this.mode = m;
       const mat = this.prepareMesh(1);
       if (mat) this.mesh.material = mat;
+      this.mesh.geometry = m === "glossy" ? this.glossyMesh() : this.geometry;
       this.renderer.compile(this.glScene, this.camera);
     }
     this.mode = keep;

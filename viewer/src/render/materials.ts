@@ -7,7 +7,7 @@
  * mesh is counter-clockwise seen from the front) are black in every mode, as `shlight render`.
  */
 import * as THREE from "three";
-import { ENCODE_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
+import { DATA_TEX_WIDTH, ENCODE_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
 
 const MESH_VS_HEAD = `
 in vec3 position;
@@ -105,71 +105,113 @@ void main() {
 }
 
 /**
- * Glossy PRT with CPCA (Sloan et al. 2003), per vertex: per channel c the vertex's cluster k
- * (`uAssign`, [vertex][channels]) and weights w_j (`uWeights`, [vertex][channels][pca]) blend the
- * per-cluster projections P_kj = M_kj L' (`uProj`, record (k(1+pca)+j)n + i, rgb = light
- * channel; computed on the CPU each frame): L'_p = P_k0 + Σ_j w_j P_kj, then
- * B = Σ_l c_l Σ_m L'_p,lm y_lm(R), R = 2(N·V)N − V the view (vertex → eye) reflected about the
- * vertex normal, c_l the normalized Phong lobe's zonal factors (`uLobe`, per coefficient).
- * Optionally + kd × the shadowed diffuse PRT (`uTransfer`, as diffusePrtMaterial).
+ * Glossy PRT with CPCA (Sloan et al. 2003), pass 1 (once per lighting change): the transferred
+ * incident radiance of every vertex, L'_p = P_k0 + Σ_j w_pj P_kj, written to a float render target
+ * with one RGBA record per (vertex, coefficient) at p·n + i (rgb = channels). Per channel c the
+ * vertex's cluster k_c (`uAssign`, [vertex][channels]) and weights (`uWeights`,
+ * [vertex][channels][pca]) pick from the per-cluster products P_kj = M_kj L' (`uProj`, record
+ * (k(1+pca)+j)n + i, rgb = light channels; computed on the CPU: lighting.ts `cpcaProject`).
+ * A full-screen triangle: fragment (x, y) is record y·DATA_TEX_WIDTH + x.
  */
-export function glossyMaterial(o: { lmax: number; pca: number; channels: number; diffuseLmax: number | null }): THREE.RawShaderMaterial {
-  const n = (o.lmax + 1) ** 2;
-  const nd = o.diffuseLmax === null ? 0 : (o.diffuseLmax + 1) ** 2;
-  const P = o.pca;
-  const ch = o.channels;
-  const vs = MESH_VS_HEAD + FETCH_GLSL + shBasisGlsl(o.lmax) + `
+export function cpcaBlendMaterial(o: { n: number; pca: number; channels: number; vertices: number }): THREE.RawShaderMaterial {
+  const { n, pca: P, channels: ch } = o;
+  const vs = `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+  const fs = FS_HEAD + FETCH_GLSL + `
 uniform highp sampler2D uProj;
 uniform highp sampler2D uAssign;
 uniform highp sampler2D uWeights;
-uniform float uLobe[${n}];
-uniform vec3 uEye;      // camera position, world
-uniform float uKs;
+void main() {
+  int rec = int(gl_FragCoord.y) * ${DATA_TEX_WIDTH} + int(gl_FragCoord.x);
+  if (rec >= ${o.vertices * n}) { fragColor = vec4(0.0); return; }
+  int p = rec / ${n};
+  int i = rec - p * ${n};
+  vec3 lp;
+  for (int c = 0; c < ${ch}; c++) {
+    int pt = p * ${ch} + c;
+    int k = int(fetchFloat(uAssign, pt) + 0.5);
+    int base = k * ${(1 + P) * n} + i;
+    vec3 v = fetchVec(uProj, base).rgb;
+    for (int j = 0; j < ${P}; j++) v += fetchFloat(uWeights, pt * ${P} + j) * fetchVec(uProj, base + (j + 1) * ${n}).rgb;
+    ${ch === 1 ? "lp = v;" : "lp[c] = v[c];"}
+  }
+  fragColor = vec4(lp, 1.0);
+}`;
+  const m = material(vs, fs, { uProj: { value: null }, uAssign: { value: null }, uWeights: { value: null } });
+  m.depthTest = false;
+  m.depthWrite = false;
+  return m;
+}
+
+/**
+ * Glossy PRT, pass 2, per pixel as crates/render/src/prt.rs `render_glossy`: the hit triangle's
+ * three L'_p (pass 1's target `uLp`) blended with the pixel's barycentrics, then the normalized
+ * Phong lobe about the pixel's own reflected view: B = ks Σ_l c_l Σ_m L'_lm y_lm(R),
+ * R = 2(N·V)N − V, N the interpolated normal, V = −(pixel-centre ray); c_l per coefficient in
+ * `uLobe`. Plus kd × the shadowed diffuse PRT, per vertex (VS) and interpolated. Drawn on the
+ * de-indexed mesh: each corner carries its triangle's three vertex indices (`tri`) and a one-hot
+ * barycentric (`bary`), so the interpolated `bary` is the perspective-correct barycentric.
+ */
+export function glossyMaterial(o: { lmax: number; diffuseLmax: number | null }): THREE.RawShaderMaterial {
+  const n = (o.lmax + 1) ** 2;
+  const nd = o.diffuseLmax === null ? 0 : (o.diffuseLmax + 1) ** 2;
+  const vs = `
+in vec3 position;
+in vec3 normal;
+in vec3 tri;     // the triangle's vertex indices (exact in f32)
+in vec3 bary;    // one-hot: this corner
+in float vertex; // this corner's vertex index
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+` + FETCH_GLSL + `
 ${nd ? `uniform highp sampler2D uTransfer;
 uniform vec3 uDiffuseLight[${nd}];
 uniform float uKd;` : ""}
-out vec3 vColor;
+flat out ivec3 vTri;
+out vec3 vBary;
+out vec3 vNormal;
+out vec3 vDiffuse;
 void main() {
-  vec3 nrm = normalize(normal);
-  vec3 v = normalize(uEye - position);
+  vTri = ivec3(tri + 0.5);
+  vBary = bary;
+  vNormal = normal;
+  vec3 d = vec3(0.0);
+${nd ? `  if (uKd != 0.0) {
+    int db = int(vertex + 0.5) * ${nd};
+    for (int i = 0; i < ${nd}; i++) d += fetchVec(uTransfer, db + i).rgb * uDiffuseLight[i];
+    d *= uKd;
+  }` : ""}
+  vDiffuse = d;
+  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+}`;
+  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + shBasisGlsl(o.lmax) + `
+flat in ivec3 vTri;
+in vec3 vBary;
+in vec3 vNormal;
+in vec3 vDiffuse;
+uniform highp sampler2D uLp;
+uniform float uLobe[${n}];
+uniform float uKs;
+void main() {
+  if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  vec3 nrm = normalize(vNormal);
+  vec3 v = -pixelRay();
   vec3 r = normalize(2.0 * dot(nrm, v) * nrm - v);
   float y[${n}];
   shBasis(r, y);
   vec3 b = vec3(0.0);
-  for (int c = 0; c < 3; c++) {
-    int pt = gl_VertexID * ${ch} + ${ch === 1 ? "0" : "c"};
-    int k = int(fetchFloat(uAssign, pt) + 0.5);
-    float w[${Math.max(P, 1)}];
-    for (int j = 0; j < ${P}; j++) w[j] = fetchFloat(uWeights, pt * ${P} + j);
-    int base = k * ${(1 + P) * n};
-    float s = 0.0;
-    for (int i = 0; i < ${n}; i++) {
-      float lp = fetchVec(uProj, base + i)[c];
-      for (int j = 0; j < ${P}; j++) lp += w[j] * fetchVec(uProj, base + (j + 1) * ${n} + i)[c];
-      s += uLobe[i] * y[i] * lp;
-    }
-    b[c] = s;
+  for (int i = 0; i < ${n}; i++) {
+    vec3 lp = vBary.x * fetchVec(uLp, vTri.x * ${n} + i).rgb
+            + vBary.y * fetchVec(uLp, vTri.y * ${n} + i).rgb
+            + vBary.z * fetchVec(uLp, vTri.z * ${n} + i).rgb;
+    b += (uLobe[i] * y[i]) * lp;
   }
-  b *= uKs;
-${nd ? `  if (uKd != 0.0) {
-    vec3 d = vec3(0.0);
-    int db = gl_VertexID * ${nd};
-    for (int i = 0; i < ${nd}; i++) d += fetchVec(uTransfer, db + i).rgb * uDiffuseLight[i];
-    b += uKd * d;
-  }` : ""}
-  vColor = b;
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-}`;
-  const fs = FS_HEAD + ENCODE_GLSL + `
-in vec3 vColor;
-void main() {
-  if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
-  fragColor = vec4(encodeOutput(vColor), 1.0);
+  fragColor = vec4(encodeOutput(uKs * b + vDiffuse), 1.0);
 }`;
   const u: Record<string, THREE.IUniform> = {
-    ...commonUniforms(),
-    uProj: { value: null }, uAssign: { value: null }, uWeights: { value: null },
-    uLobe: { value: new Float32Array(n) }, uEye: { value: new THREE.Vector3() }, uKs: { value: 1 },
+    ...commonUniforms(), ...pixelRayUniforms(),
+    uLp: { value: null }, uLobe: { value: new Float32Array(n) }, uKs: { value: 1 },
   };
   if (nd) Object.assign(u, { uTransfer: { value: null }, uDiffuseLight: { value: new Float32Array(3 * nd) }, uKd: { value: 0 } });
   return material(vs, fs, u);
