@@ -84,6 +84,10 @@ export class Viewer {
   /** Which diffuse mode `transferTex` holds ("" after an albedo change: rebuild). */
   private transferKey = "";
   private glossyDiffuseFresh = false;
+  /** CPU time of the last albedo-weighted transfer build (lighting.ts effectiveTransfer), ms. */
+  transferBuildMs = 0;
+  /** CPU time of the last CPCA per-cluster projection P_kj = M_kj L', ms. */
+  cpcaProjectMs = 0;
   private glossyProj: Float32Array | null = null;
   private glossyProjTex: THREE.DataTexture | null = null;
   private glossyAssignTex: THREE.DataTexture | null = null;
@@ -385,7 +389,9 @@ export class Viewer {
         const m = this.materialFor(`diffuse:${t.lmax}`, () => diffusePrtMaterial(t.lmax));
         const key = `${this.mode}`;
         if (this.transferKey !== key || !this.transferTex) {
+          const tb = performance.now();
           const data = effectiveTransfer(t, this.mode as DiffuseKind, this.albedoAttr.array as Float32Array, s.vertices);
+          this.transferBuildMs = performance.now() - tb;
           if (this.transferTex && (this.transferTex.image.data as Float32Array).length >= data.length) updateRecordTexture(this.transferTex, data);
           else {
             this.transferTex?.dispose();
@@ -523,7 +529,9 @@ export class Viewer {
       tri.frustumCulled = false;
       this.glossyBlendScene.add(tri);
     }
+    const tp = performance.now();
     cpcaProject(g, light, this.glossyProj!);
+    this.cpcaProjectMs = performance.now() - tp;
     updateRecordTexture(this.glossyProjTex!, this.glossyProj!);
     const prev = this.renderer.getRenderTarget();
     this.renderer.setRenderTarget(this.glossyTarget);
@@ -626,6 +634,8 @@ export class Viewer {
       shrm: s.shrm ? { brdf: s.shrm.brdf, frame: s.shrm.frame, lmax: s.shrm.lmax, viewLmax: s.shrm.viewLmax } : null,
       modes: MODES.filter((m) => this.modeAvailable(m)),
       frameMs: this.frameTimes.mean,
+      transferBuildMs: this.transferBuildMs,
+      cpcaProjectMs: this.cpcaProjectMs,
       lastFrameMs: this.frameTimes.last,
       error: this.error,
     };

@@ -235,6 +235,8 @@ export class Panel {
       `glossy        ${s.glossy ? `lmax ${s.glossy.lmax}, ${s.glossy.clusters} clusters, pca ${s.glossy.pca}, Phong ${s.glossy.phong}` : "none"}`,
       `shrm          ${s.shrm ? `${s.shrm.brdf}, ${s.shrm.frame} frame, P_L ${s.shrm.lmax}, P_B ${s.shrm.viewLmax}, ${s.shrm.rows}×${s.shrm.cols}` : "none"}`,
       `frame         ${v.frameTimes.mean.toFixed(2)} ms (mean of the last frames, CPU+GPU to gl.finish)`,
+      ...(v.mode === "glossy" ? [`CPCA P = M·L   ${v.cpcaProjectMs.toFixed(2)} ms on the CPU (per lighting change)`] : []),
+      ...(["unshadowed", "shadowed", "interreflected"].includes(v.mode) ? [`transfer·ρ     ${v.transferBuildMs.toFixed(2)} ms on the CPU (per albedo/mode change)`] : []),
     ];
     const r = v.lightRotation;
     this.angleOut.textContent = `R = [${Array.from(r).map((x) => x.toFixed(2)).join(" ")}]`;
