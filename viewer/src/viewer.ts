@@ -118,6 +118,12 @@ export class Viewer {
     this.renderer.setPixelRatio(opts.width ? 1 : Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x000000, 1);
     this.canvas = this.renderer.domElement;
+    // A shader that fails to compile is an error the page shows (three.js only logs it).
+    this.renderer.debug.onShaderError = (gl, program, vs, fs) => {
+      const log = (sh: WebGLShader) => (gl.getShaderParameter(sh, gl.COMPILE_STATUS) ? "" : gl.getShaderInfoLog(sh) || "");
+      this.error = `a shader of mode ${this.mode} failed to compile: ${(log(vs) + " " + log(fs) + " " + (gl.getProgramInfoLog(program) || "")).trim().slice(0, 400)}`;
+      console.error(this.error);
+    };
     container.appendChild(this.canvas);
 
     this.mode = opts.mode && this.modeAvailable(opts.mode) ? opts.mode : "irradiance";

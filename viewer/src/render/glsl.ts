@@ -108,3 +108,32 @@ vec3 pixelRay() {
   return normalize(x * uCamU + y * uCamV - uCamW);
 }
 `;
+
+/**
+ * `float atan2Accurate(float y, float x)`: atan2 to a few f32 ulps (the GPU's built-in atan may be
+ * an approximation of ~1e-4 rad; the SHRM grid lookup magnifies such errors where the map is steep).
+ * Range reduction to [0, 1], then the half-angle identity atan t = 2 atan(t / (1 + √(1 + t²)))
+ * to |u| ≤ tan(π/8) ≈ 0.414, where the odd Taylor series to u^15 is exact to 1e-8.
+ */
+export const ATAN2_GLSL = `
+float atanUnitInterval(float t) {
+  float u = t / (1.0 + sqrt(1.0 + t * t));
+  float u2 = u * u;
+  float p = -1.0 / 15.0;
+  p = p * u2 + 1.0 / 13.0;
+  p = p * u2 - 1.0 / 11.0;
+  p = p * u2 + 1.0 / 9.0;
+  p = p * u2 - 1.0 / 7.0;
+  p = p * u2 + 1.0 / 5.0;
+  p = p * u2 - 1.0 / 3.0;
+  p = p * u2 + 1.0;
+  return 2.0 * u * p;
+}
+float atan2Accurate(float y, float x) {
+  float ax = abs(x), ay = abs(y);
+  if (ax == 0.0 && ay == 0.0) return 0.0;
+  float a = ay <= ax ? atanUnitInterval(ay / ax) : ${glslFloat(Math.PI / 2)} - atanUnitInterval(ax / ay);
+  if (x < 0.0) a = ${glslFloat(Math.PI)} - a;
+  return y < 0.0 ? -a : a;
+}
+`;

@@ -7,7 +7,7 @@
  * mesh is counter-clockwise seen from the front) are black in every mode, as `shlight render`.
  */
 import * as THREE from "three";
-import { DATA_TEX_WIDTH, ENCODE_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
+import { ATAN2_GLSL, DATA_TEX_WIDTH, ENCODE_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
 
 const MESH_VS_HEAD = `
 in vec3 position;
@@ -238,7 +238,7 @@ void main() {
   vPos = position;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
-  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
+  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + ATAN2_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
 in vec3 vNormal;
 in vec3 vPos;
 uniform highp sampler2D uShrm;
@@ -261,8 +261,8 @@ void main() {
   float cb = 1.0, sb = 0.0;
   if (sa > 0.0) { cb = d.x / sa; sb = d.y / sa; }
   float ca = d.z;
-  float alpha = atan(sa, ca);
-  float beta = atan(sb, cb);
+  float alpha = atan2Accurate(sa, ca);
+  float beta = atan2Accurate(sb, cb);
   if (beta < 0.0) beta += 2.0 * PI;
   vec3 xa = vec3(ca * cb, ca * sb, -sa);
   vec3 ya = vec3(-sb, cb, 0.0);

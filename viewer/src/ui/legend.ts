@@ -25,9 +25,9 @@ export const MODE_LEGENDS: Record<Mode, string> = {
     "Sloan, Kautz & Snyder 2002: the shadowed transfer plus diffuse interreflection, B = Σ_b ρ^(b+1) (T^b·L) per vertex " +
     "(combined on the CPU when the albedo changes); colours interpolated per pixel.",
   glossy:
-    "Sloan, Hall, Hart & Snyder 2003, “Clustered principal components”: per frame on the CPU each cluster's mean and PCA " +
-    "matrices times the light; per vertex a blend of pca+1 vectors gives the shadowed incident radiance, then a normalized " +
-    "Phong lobe about the reflected view. Per vertex, interpolated.",
+    "Sloan, Hall, Hart & Snyder 2003, “Clustered principal components”: per lighting change the CPU multiplies each cluster's " +
+    "mean and PCA matrices by the light; a GPU pass blends pca+1 of those vectors per vertex into the shadowed incident " +
+    "radiance L'_p; per pixel the three vertices' L'_p are interpolated and a normalized Phong lobe is evaluated about the pixel's reflected view.",
   shrm:
     "Ramamoorthi & Hanrahan 2002, “Frequency space environment map rendering”: per pixel a bilinear fetch of (P_B+1)² " +
     "coefficients on the (α, β) grid of the map's axis (N or R), dotted with the SH basis at the local view. Unshadowed.",

@@ -140,7 +140,10 @@ export class Panel {
     root.appendChild(row("roll", this.roll));
     const reset = el("button", { type: "button", id: "reset-light" }, "reset");
     reset.onclick = () => hooks.onResetLight();
-    root.appendChild(row("", reset, this.angleOut));
+    root.appendChild(row("", reset));
+    this.angleOut.className = "small";
+    this.angleOut.style.display = "block";
+    root.appendChild(this.angleOut);
 
     // Glossy weights
     const ks = el("input", { type: "range", min: "0", max: "1", step: "0.05", value: String(v.ks), id: "ks" });
