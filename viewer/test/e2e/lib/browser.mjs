@@ -13,13 +13,14 @@ export async function launch() {
 
 /// A page with a fixed viewport at device scale 1, console errors and page errors collected.
 export async function openViewer(browser, url, { width = 256, height = 256, timeoutMs = 120000 } = {}) {
-  const context = await browser.newContext({ deviceScaleFactor: 1, viewport: { width: Math.max(width, 480), height: Math.max(height, 480) } });
+  // The page's fixed-size layout (?w=&h=): the canvas at its size, the panel beside it.
+  const context = await browser.newContext({ deviceScaleFactor: 1, viewport: { width: Math.max(width + 420, 1024), height: Math.max(height + 40, 720) } });
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.setDefaultTimeout(timeoutMs);
-  await page.goto(url);
+  await page.goto(`${url}${url.includes('?') ? '&' : '?'}w=${width}&h=${height}`);
   await page.waitForFunction(() => window.shlight && window.shlight.ready, null, { timeout: timeoutMs });
   await page.evaluate(() => window.shlight.ready);
   await page.evaluate(([w, h]) => window.shlight.setSize(w, h), [width, height]);

@@ -85,12 +85,15 @@ export function writeMaskPng(mask, file) {
 
 /// Statistics of image a against the reference b over the mask: mean and max relative error of the
 /// luminance, and the 8-bit sRGB difference (mean and max, over the three channels).
-export function compareImages(a, b, mask) {
+/// `minRef`: a lower bound of the denominator besides 1e-6 of the mean (8-bit images: the linear
+/// value of one sRGB code, below which they hold no relative precision at all).
+export const ONE_CODE = srgbToLinear(1 / 255);
+export function compareImages(a, b, mask, { minRef = 0 } = {}) {
   if (a.width !== b.width || a.height !== b.height) throw new Error(`size ${a.width}x${a.height} vs ${b.width}x${b.height}`);
   const ya = luminance(a), yb = luminance(b);
   let n = 0, sumB = 0;
   for (let k = 0; k < ya.length; k++) if (!mask || mask.data[k]) { n++; sumB += Math.abs(yb[k]); }
-  const floor = 1e-6 * (sumB / Math.max(n, 1));
+  const floor = Math.max(minRef, 1e-6 * (sumB / Math.max(n, 1)));
   let sum = 0, max = 0, maxAt = null, sumLsb = 0, maxLsb = 0, over1 = 0;
   for (let k = 0; k < ya.length; k++) {
     if (mask && !mask.data[k]) continue;
