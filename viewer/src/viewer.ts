@@ -94,7 +94,7 @@ export class Viewer {
   private glossyWeightsTex: THREE.DataTexture | null = null;
   private glossyDiffuseTex: THREE.DataTexture | null = null;
 
-  /** Glossy: the de-indexed mesh (per corner: its triangle's vertex indices, a one-hot barycentric). */
+  /** Glossy and SHRM: the de-indexed mesh (per corner: its triangle's vertex indices, its vertex). */
   private glossyGeometry: THREE.BufferGeometry | null = null;
   /** Glossy pass 1 output: L'_p, one RGBA32F record per (vertex, coefficient). */
   private glossyTarget: THREE.WebGLRenderTarget | null = null;
@@ -423,6 +423,9 @@ export class Viewer {
         const lobe = m.uniforms.uLobe.value as Float32Array;
         for (let l = 0; l <= g.lmax; l++) for (let i = l * l; i < (l + 1) ** 2; i++) lobe[i] = g.factors[l];
         m.uniforms.uLp.value = this.glossyTarget!.texture;
+        m.uniforms.uPositions.value = this.vertexTexture("positions");
+        m.uniforms.uNormals.value = this.vertexTexture("normals");
+        m.uniforms.uEye.value.copy(this.camera.position);
         m.uniforms.uKs.value = this.ks;
         this.setPixelRay(m.uniforms);
         if (diffuse !== null) {
@@ -452,6 +455,8 @@ export class Viewer {
           this.shrmTex = recordTexture(rgba, recs);
         }
         m.uniforms.uShrm.value = this.shrmTex;
+        m.uniforms.uPositions.value = this.vertexTexture("positions");
+        m.uniforms.uNormals.value = this.vertexTexture("normals");
         setTransposed(m.uniforms.uLightRotT.value, this.lightRotation);
         m.uniforms.uEye.value.copy(this.camera.position);
         this.setPixelRay(m.uniforms);
@@ -478,13 +483,28 @@ export class Viewer {
     setTransposed(u.uLightRotT.value, this.lightRotation);
   }
 
-  /** The de-indexed mesh of the glossy mode (built on first use). */
+  private readonly vertexTextures = new Map<string, THREE.DataTexture>();
+  /** Per-vertex positions or normals as a record texture (record v = xyz of vertex v). */
+  private vertexTexture(which: "positions" | "normals"): THREE.DataTexture {
+    let t = this.vertexTextures.get(which);
+    if (!t) {
+      const src = this.scene[which];
+      const V = this.scene.vertices;
+      const rgba = new Float32Array(4 * V);
+      for (let v = 0; v < V; v++) rgba.set(src.subarray(3 * v, 3 * v + 3), 4 * v);
+      t = recordTexture(rgba, V);
+      this.vertexTextures.set(which, t);
+    }
+    return t;
+  }
+
+  /** The de-indexed mesh of the glossy and SHRM modes (built on first use). */
   private glossyMesh(): THREE.BufferGeometry {
     if (this.glossyGeometry) return this.glossyGeometry;
     const s = this.scene;
     const corners = 3 * s.triangles;
     const pos = new Float32Array(3 * corners), nrm = new Float32Array(3 * corners);
-    const tri = new Float32Array(3 * corners), bary = new Float32Array(3 * corners), vert = new Float32Array(corners);
+    const tri = new Float32Array(3 * corners), vert = new Float32Array(corners);
     for (let t = 0; t < s.triangles; t++) {
       for (let k = 0; k < 3; k++) {
         const c = 3 * t + k;
@@ -494,7 +514,6 @@ export class Viewer {
           nrm[3 * c + a] = s.normals[3 * v + a];
           tri[3 * c + a] = s.indices[3 * t + a];
         }
-        bary[3 * c + k] = 1;
         vert[c] = v;
       }
     }
@@ -502,7 +521,6 @@ export class Viewer {
     g.setAttribute("position", new THREE.BufferAttribute(pos, 3));
     g.setAttribute("normal", new THREE.BufferAttribute(nrm, 3));
     g.setAttribute("tri", new THREE.BufferAttribute(tri, 3));
-    g.setAttribute("bary", new THREE.BufferAttribute(bary, 3));
     g.setAttribute("vertex", new THREE.BufferAttribute(vert, 1));
     this.glossyGeometry = g;
     return g;
@@ -579,7 +597,7 @@ export class Viewer {
       const m = this.prepareMesh(gain);
       this.mesh.visible = m !== null;
       if (m) this.mesh.material = m;
-      this.mesh.geometry = this.mode === "glossy" ? this.glossyMesh() : this.geometry;
+      this.mesh.geometry = this.mode === "glossy" || this.mode === "shrm" ? this.glossyMesh() : this.geometry;
       this.prepareBackground(gain);
       this.updateClipPlanes();
       this.renderer.render(this.glScene, this.camera);
@@ -602,7 +620,7 @@ export class Viewer {
       this.mode = m;
       const mat = this.prepareMesh(1);
       if (mat) this.mesh.material = mat;
-      this.mesh.geometry = m === "glossy" ? this.glossyMesh() : this.geometry;
+      this.mesh.geometry = m === "glossy" || m === "shrm" ? this.glossyMesh() : this.geometry;
       this.renderer.compile(this.glScene, this.camera);
     }
     this.mode = keep;

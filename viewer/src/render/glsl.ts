@@ -137,3 +137,29 @@ float atan2Accurate(float y, float x) {
   return y < 0.0 ? -a : a;
 }
 `;
+
+/**
+ * `vec3 exactBarycentrics(ivec3 tri, vec3 eye, vec3 dir)`: the barycentric weights of the point
+ * where the pixel's primary ray (eye + t·dir) meets triangle `tri` (vertex positions from the
+ * record texture `uPositions`), by Möller–Trumbore — the ray tracer's hit of `shlight render`,
+ * free of the rasterizer's sub-pixel snapping (which moves the interpolated normal by up to ~1e-3
+ * of a triangle: enough to show in a sharp reflection map).
+ */
+export const EXACT_HIT_GLSL = `
+uniform highp sampler2D uPositions;  // record v: xyz of vertex v
+uniform highp sampler2D uNormals;    // record v: unit normal of vertex v
+vec3 exactBarycentrics(ivec3 tri, vec3 eye, vec3 dir) {
+  vec3 p0 = fetchVec(uPositions, tri.x).xyz;
+  vec3 e1 = fetchVec(uPositions, tri.y).xyz - p0;
+  vec3 e2 = fetchVec(uPositions, tri.z).xyz - p0;
+  vec3 pv = cross(dir, e2);
+  float det = dot(e1, pv);
+  vec3 tv = eye - p0;
+  float u = dot(tv, pv) / det;
+  float v = dot(dir, cross(tv, e1)) / det;
+  return vec3(1.0 - u - v, u, v);
+}
+vec3 shadingNormal(ivec3 tri, vec3 b) {
+  return normalize(b.x * fetchVec(uNormals, tri.x).xyz + b.y * fetchVec(uNormals, tri.y).xyz + b.z * fetchVec(uNormals, tri.z).xyz);
+}
+`;

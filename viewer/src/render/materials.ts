@@ -7,7 +7,7 @@
  * mesh is counter-clockwise seen from the front) are black in every mode, as `shlight render`.
  */
 import * as THREE from "three";
-import { ATAN2_GLSL, DATA_TEX_WIDTH, ENCODE_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
+import { ATAN2_GLSL, DATA_TEX_WIDTH, ENCODE_GLSL, EXACT_HIT_GLSL, FETCH_GLSL, PIXEL_RAY_GLSL, PRECISION, glslFloat, shBasisGlsl } from "./glsl";
 
 const MESH_VS_HEAD = `
 in vec3 position;
@@ -150,8 +150,8 @@ void main() {
  * Phong lobe about the pixel's own reflected view: B = ks Σ_l c_l Σ_m L'_lm y_lm(R),
  * R = 2(N·V)N − V, N the interpolated normal, V = −(pixel-centre ray); c_l per coefficient in
  * `uLobe`. Plus kd × the shadowed diffuse PRT, per vertex (VS) and interpolated. Drawn on the
- * de-indexed mesh: each corner carries its triangle's three vertex indices (`tri`) and a one-hot
- * barycentric (`bary`), so the interpolated `bary` is the perspective-correct barycentric.
+ * de-indexed mesh: each corner carries its triangle's three vertex indices (`tri`), and the
+ * fragment takes the ray tracer's exact hit of the pixel ray on that triangle (EXACT_HIT_GLSL).
  */
 export function glossyMaterial(o: { lmax: number; diffuseLmax: number | null }): THREE.RawShaderMaterial {
   const n = (o.lmax + 1) ** 2;
@@ -160,7 +160,6 @@ export function glossyMaterial(o: { lmax: number; diffuseLmax: number | null }):
 in vec3 position;
 in vec3 normal;
 in vec3 tri;     // the triangle's vertex indices (exact in f32)
-in vec3 bary;    // one-hot: this corner
 in float vertex; // this corner's vertex index
 uniform mat4 modelViewMatrix;
 uniform mat4 projectionMatrix;
@@ -169,13 +168,9 @@ ${nd ? `uniform highp sampler2D uTransfer;
 uniform vec3 uDiffuseLight[${nd}];
 uniform float uKd;` : ""}
 flat out ivec3 vTri;
-out vec3 vBary;
-out vec3 vNormal;
 out vec3 vDiffuse;
 void main() {
   vTri = ivec3(tri + 0.5);
-  vBary = bary;
-  vNormal = normal;
   vec3 d = vec3(0.0);
 ${nd ? `  if (uKd != 0.0) {
     int db = int(vertex + 0.5) * ${nd};
@@ -185,26 +180,28 @@ ${nd ? `  if (uKd != 0.0) {
   vDiffuse = d;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
-  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + shBasisGlsl(o.lmax) + `
+  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + EXACT_HIT_GLSL + shBasisGlsl(o.lmax) + `
 flat in ivec3 vTri;
-in vec3 vBary;
-in vec3 vNormal;
 in vec3 vDiffuse;
 uniform highp sampler2D uLp;
 uniform float uLobe[${n}];
 uniform float uKs;
+uniform vec3 uEye;      // camera position, world
 void main() {
   if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
-  vec3 nrm = normalize(vNormal);
-  vec3 v = -pixelRay();
+  // The ray tracer's hit (exact barycentrics), as shlight render: normal and L'_p blend.
+  vec3 ray = pixelRay();
+  vec3 bc = exactBarycentrics(vTri, uEye, ray);
+  vec3 nrm = shadingNormal(vTri, bc);
+  vec3 v = -ray;
   vec3 r = normalize(2.0 * dot(nrm, v) * nrm - v);
   float y[${n}];
   shBasis(r, y);
   vec3 b = vec3(0.0);
   for (int i = 0; i < ${n}; i++) {
-    vec3 lp = vBary.x * fetchVec(uLp, vTri.x * ${n} + i).rgb
-            + vBary.y * fetchVec(uLp, vTri.y * ${n} + i).rgb
-            + vBary.z * fetchVec(uLp, vTri.z * ${n} + i).rgb;
+    vec3 lp = bc.x * fetchVec(uLp, vTri.x * ${n} + i).rgb
+            + bc.y * fetchVec(uLp, vTri.y * ${n} + i).rgb
+            + bc.z * fetchVec(uLp, vTri.z * ${n} + i).rgb;
     b += (uLobe[i] * y[i]) * lp;
   }
   fragColor = vec4(encodeOutput(uKs * b + vDiffuse), 1.0);
@@ -212,6 +209,7 @@ void main() {
   const u: Record<string, THREE.IUniform> = {
     ...commonUniforms(), ...pixelRayUniforms(),
     uLp: { value: null }, uLobe: { value: new Float32Array(n) }, uKs: { value: 1 },
+    uPositions: { value: null }, uNormals: { value: null }, uEye: { value: new THREE.Vector3() },
   };
   if (nd) Object.assign(u, { uTransfer: { value: null }, uDiffuseLight: { value: new Float32Array(3 * nd) }, uKd: { value: 0 } });
   return material(vs, fs, u);
@@ -230,17 +228,20 @@ void main() {
 export function shrmMaterial(o: { viewLmax: number; rows: number; cols: number; channels: number; frame: "normal" | "reflection" | "reflection-normal" }): THREE.RawShaderMaterial {
   const nq = (o.viewLmax + 1) ** 2;
   const frame = o.frame === "normal" ? 0 : o.frame === "reflection" ? 1 : 2;
-  const vs = MESH_VS_HEAD + `
-out vec3 vNormal;
-out vec3 vPos;
+  // Drawn on the de-indexed mesh (see glossyMaterial): the fragment knows its triangle and takes
+  // the ray tracer's exact hit (EXACT_HIT_GLSL) instead of the rasterizer's interpolation.
+  const vs = `
+in vec3 position;
+in vec3 tri;     // the triangle's vertex indices (exact in f32)
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+flat out ivec3 vTri;
 void main() {
-  vNormal = normal;
-  vPos = position;
+  vTri = ivec3(tri + 0.5);
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
-  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + ATAN2_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
-in vec3 vNormal;
-in vec3 vPos;
+  const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + EXACT_HIT_GLSL + ATAN2_GLSL + shBasisGlsl(o.viewLmax, "shBasisView") + `
+flat in ivec3 vTri;
 uniform highp sampler2D uShrm;
 uniform mat3 uLightRotT;  // Rᵀ, R the light rotation
 uniform vec3 uEye;
@@ -250,9 +251,10 @@ const int COLS = ${o.cols};
 const int NQ = ${nq};
 void main() {
   if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
-  vec3 n = uLightRotT * normalize(vNormal);
+  vec3 ray = pixelRay();
+  vec3 n = uLightRotT * shadingNormal(vTri, exactBarycentrics(vTri, uEye, ray));
   // The view: minus the pixel's primary ray (as the CPU's GBuffer), turned back by Rᵀ.
-  vec3 v = uLightRotT * -pixelRay();
+  vec3 v = uLightRotT * -ray;
   // lookup_axis
   vec3 d = n;
   ${frame !== 0 ? "d = normalize(2.0 * dot(n, v) * n - v);" : ""}
@@ -296,7 +298,7 @@ void main() {
   fragColor = vec4(encodeOutput(outv), 1.0);
 }`;
   return material(vs, fs, {
-    ...commonUniforms(), ...pixelRayUniforms(), uShrm: { value: null }, uLightRotT: { value: new THREE.Matrix3() }, uEye: { value: new THREE.Vector3() },
+    ...commonUniforms(), ...pixelRayUniforms(), uPositions: { value: null }, uNormals: { value: null }, uShrm: { value: null }, uLightRotT: { value: new THREE.Matrix3() }, uEye: { value: new THREE.Vector3() },
   });
 }
 
