@@ -71,6 +71,7 @@ export class Viewer {
   probeLoaded = false;
   error = "";
   readonly frameTimes = new Rolling(30);
+  private readonly syncPixel = new Uint8Array(4);
 
   // --- GPU objects
   private readonly glScene = new THREE.Scene();
@@ -601,7 +602,11 @@ export class Viewer {
       this.prepareBackground(gain);
       this.updateClipPlanes();
       this.renderer.render(this.glScene, this.camera);
-      this.renderer.getContext().finish();
+      // Wait for the GPU: gl.finish, plus a 1-pixel read-back (a round trip every implementation
+      // must complete; Chrome's finish alone may return before the GPU process has drawn).
+      const gl = this.renderer.getContext();
+      gl.finish();
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.syncPixel);
     } catch (e) {
       this.error = (e as Error).message;
       console.error(e);
