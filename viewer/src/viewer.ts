@@ -13,7 +13,7 @@ import {
   backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, glossyMaterial, irradianceMaterial, shrmMaterial,
 } from "./render/materials";
 import { DATA_TEX_WIDTH } from "./render/glsl";
-import { floatArrayTexture, imageTexture, recordTexture, updateRecordTexture } from "./render/textures";
+import { floatArrayTexture, imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
 import { parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
 import { autoExposure } from "./sh/window";
 
@@ -119,6 +119,7 @@ export class Viewer {
     this.renderer.setPixelRatio(opts.width ? 1 : Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0x000000, 1);
     this.canvas = this.renderer.domElement;
+    setMaxTextureSize(this.renderer.capabilities.maxTextureSize);
     // A shader that fails to compile is an error the page shows (three.js only logs it).
     this.renderer.debug.onShaderError = (gl, program, vs, fs) => {
       const log = (sh: WebGLShader) => (gl.getShaderParameter(sh, gl.COMPILE_STATUS) ? "" : gl.getShaderInfoLog(sh) || "");
@@ -539,7 +540,7 @@ export class Viewer {
       this.glossyWeightsTex = floatArrayTexture(g.weights);
       this.glossyProj = new Float32Array(g.clusters * (1 + g.pca) * g.n * 4);
       this.glossyProjTex = recordTexture(this.glossyProj, g.clusters * (1 + g.pca) * g.n);
-      const rows = Math.max(1, Math.ceil((V * g.n) / DATA_TEX_WIDTH));
+      const rows = recordRows(V * g.n, "glossy transferred radiance");
       this.glossyTarget = new THREE.WebGLRenderTarget(DATA_TEX_WIDTH, rows, {
         type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter,
         depthBuffer: false, stencilBuffer: false, generateMipmaps: false,

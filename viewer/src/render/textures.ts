@@ -5,10 +5,25 @@
 import * as THREE from "three";
 import { DATA_TEX_WIDTH } from "./glsl";
 
+/** The GPU's MAX_TEXTURE_SIZE (set by the viewer at start; WebGL2 guarantees 2048). */
+let maxTextureSize = 2048;
+export function setMaxTextureSize(n: number): void {
+  maxTextureSize = n;
+}
+
+/** Rows of a record texture of `texels` records; a clear error when the GPU cannot hold it. */
+export function recordRows(texels: number, what = "data"): number {
+  const height = Math.max(1, Math.ceil(texels / DATA_TEX_WIDTH));
+  if (height > maxTextureSize) {
+    throw new Error(`${what}: ${texels} records need a ${DATA_TEX_WIDTH}×${height} texture, but this GPU allows at most ${maxTextureSize} rows (use a smaller mesh or a lower lmax)`);
+  }
+  return height;
+}
+
 /** A texture of `texels` RGBA records from `rgba` (4 floats per record; padded to whole rows). */
 export function recordTexture(rgba: Float32Array, texels: number): THREE.DataTexture {
   const width = DATA_TEX_WIDTH;
-  const height = Math.max(1, Math.ceil(texels / width));
+  const height = recordRows(texels);
   const data = new Float32Array(width * height * 4);
   data.set(rgba.subarray(0, Math.min(rgba.length, data.length)));
   const t = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.FloatType);
