@@ -1,0 +1,124 @@
+// Frame time of the viewer in each mode against a plain three.js MeshStandardMaterial render of the
+// same mesh (the cost floor of drawing it at all): same browser, same run, same canvas and camera,
+// measured in interleaved rounds (baseline, then every configuration, R times) so drift hits all.
+// Each frame: performance.now() around window.shlight.render() and a 1-pixel readPixels (the sync); the
+// "rotating" column also turns the light every frame (SH rotation, and the CPCA products in glossy).
+//
+//   node bench/viewer/frame_time.mjs [--size 512] [--frames 20] [--rounds 3] [--meshes bunny,armadillo]
+//        [--out /tmp/shlight-bench-viewer] [--json results.json]
+// Needs target/release/shlight, viewer/dist (the built viewer), viewer/node_modules, /usr/bin/chromium.
+import fs from 'node:fs';
+import path from 'node:path';
+import { execFileSync } from 'node:child_process';
+import { HERE, REPO, SHLIGHT, VIEWER, esbuild, median, quantile, arg } from './common.mjs';
+import { launch } from '../../viewer/test/e2e/lib/browser.mjs';
+import { staticServer } from '../../viewer/test/e2e/lib/server.mjs';
+
+const SIZE = Number(arg('size', 512)), FRAMES = Number(arg('frames', 10)), ROUNDS = Number(arg('rounds', 3));
+const OUT = arg('out', '/tmp/shlight-bench-viewer');
+const LIGHT = path.join(REPO, 'data/probes/grace_probe.hdr');
+const MESHES = {
+  bunny: path.join(REPO, 'data/meshes/bun_zipper.ply'),
+  armadillo: path.join(REPO, 'data/meshes/armadillo_50k.obj'),
+  small: path.join(REPO, 'data/meshes/bun_zipper_res4.ply'),
+};
+const pick = arg('meshes', 'bunny,armadillo').split(',');
+// Diffuse transfer baked at lmax 8 (lmax 4 is the same transfer truncated by setLmax), glossy at 4
+// ((lmax+1)^4 floats per vertex: lmax 8 would be 0.9 GB for the bunny).
+const VIEW_ARGS = ['--lmax', '8', '--glossy-lmax', '4', '--samples', '64', '--bounces', '2', '--seed', '1', '-q'];
+const CONFIGS = [
+  ['irradiance', 2], ['irradiance', 8],
+  ['unshadowed', 4], ['unshadowed', 8], ['shadowed', 4], ['shadowed', 8], ['interreflected', 4], ['interreflected', 8],
+  ['glossy', 4], ['shrm', null], ['environment', 4], ['environment', 8],
+];
+
+fs.mkdirSync(OUT, { recursive: true });
+const bundle = path.join(OUT, 'bench-baseline.js');
+await esbuild().build({ entryPoints: [path.join(HERE, 'baseline.js')], bundle: true, format: 'iife', target: 'es2020', minify: true, outfile: bundle, nodePaths: [path.join(VIEWER, 'node_modules')], logLevel: 'warning' });
+
+function exportScene(name, mesh) {
+  const dir = path.join(OUT, `${name}_l8`);
+  const stamp = path.join(dir, '.args');
+  const want = JSON.stringify([fs.statSync(SHLIGHT).mtimeMs, mesh, VIEW_ARGS]);
+  if (!fs.existsSync(stamp) || fs.readFileSync(stamp, 'utf8') !== want) {
+    const t0 = Date.now();
+    execFileSync(SHLIGHT, ['view', mesh, '--light', LIGHT, ...VIEW_ARGS, '--export', dir], { stdio: 'inherit' });
+    fs.writeFileSync(stamp, want);
+    console.error(`exported ${name} in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
+  }
+  return dir;
+}
+
+// In the page: `frames` frames, each timed from outside render() (and render()'s own figure).
+async function measure(page, api, setup, rotating) {
+  return page.evaluate(async ([api, setup, frames, rotating]) => {
+    const v = window[api];
+    if (setup) {
+      v.setMode(setup.mode); v.setBackground('black'); v.setWindow('none'); v.setExposure(0); v.setLmax(setup.lmax);
+      v.setLightRotation('axis-angle:0,1,0,0');
+    }
+    // gl.finish() alone did not wait for SwiftShader in the three.js baseline (0.1 ms for a 512²
+    // frame); reading back one pixel does, on both pages alike.
+    const gl = document.querySelector('canvas').getContext('webgl2'), px = new Uint8Array(4);
+    const sync = () => gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    for (let i = 0; i < 3; i++) { v.render(); sync(); } // warm-up: shaders, textures
+    const wall = [], own = [];
+    for (let i = 0; i < frames; i++) {
+      const t0 = performance.now();
+      if (rotating) v.setLightRotation(`axis-angle:0.3,1,0.2,${(7 * i) % 360}`);
+      own.push(v.render());
+      sync();
+      wall.push(performance.now() - t0);
+    }
+    return { wall, own };
+  }, [api, setup, FRAMES, rotating]);
+}
+
+const browser = await launch();
+const results = [];
+for (const name of pick) {
+  const dir = exportScene(name, MESHES[name]);
+  const web = await staticServer(dir, { '/bench-baseline.html': path.join(HERE, 'baseline.html'), '/bench-baseline.js': bundle });
+  const ctx = await browser.newContext({ deviceScaleFactor: 1, viewport: { width: SIZE + 400, height: SIZE + 200 } });
+  const viewer = await ctx.newPage(), base = await ctx.newPage();
+  for (const p of [viewer, base]) p.setDefaultTimeout(600000);
+  await viewer.goto(web.url);
+  await viewer.waitForFunction(() => window.shlight && window.shlight.ready);
+  await viewer.evaluate(async (s) => { await window.shlight.ready; window.shlight.setSize(s, s); }, SIZE);
+  await base.goto(web.url + 'bench-baseline.html');
+  await base.waitForFunction(() => window.bench && (window.bench.render || window.bench.error));
+  await base.evaluate((s) => { if (window.bench.error) throw new Error(window.bench.error); window.bench.setSize(s, s); }, SIZE);
+  const vertices = await viewer.evaluate(() => window.shlight.state().vertices);
+  const acc = { baseline: { wall: [], own: [] } };
+  for (const [mode, lmax] of CONFIGS) for (const rot of [false, true]) acc[`${mode}:${lmax}:${rot}`] = { wall: [], own: [] };
+  for (let r = 0; r < ROUNDS; r++) {
+    await base.bringToFront();
+    const b = await measure(base, 'bench', null, false);
+    acc.baseline.wall.push(...b.wall); acc.baseline.own.push(...b.own);
+    await viewer.bringToFront();
+    for (const [mode, lmax] of CONFIGS) for (const rot of [false, true]) {
+      const m = await measure(viewer, 'shlight', { mode, lmax }, rot);
+      const a = acc[`${mode}:${lmax}:${rot}`]; a.wall.push(...m.wall); a.own.push(...m.own);
+    }
+    const err = await viewer.evaluate(() => window.shlight.state().error);
+    if (err) throw new Error(`viewer error: ${err}`);
+    console.error(`${name}: round ${r + 1}/${ROUNDS} done`);
+  }
+  const floor = median(acc.baseline.wall);
+  results.push({ mesh: name, vertices, mode: 'MeshStandardMaterial (floor)', lmax: null, median: floor, p90: quantile(acc.baseline.wall, 0.9), ratio: 1, rotMedian: null, rotRatio: null });
+  for (const [mode, lmax] of CONFIGS) {
+    const s = acc[`${mode}:${lmax}:false`], t = acc[`${mode}:${lmax}:true`];
+    results.push({ mesh: name, vertices, mode, lmax, median: median(s.wall), p90: quantile(s.wall, 0.9), ratio: median(s.wall) / floor, rotMedian: median(t.wall), rotP90: quantile(t.wall, 0.9), rotRatio: median(t.wall) / floor, ownMedian: median(s.own) });
+  }
+  await ctx.close();
+  await web.close();
+}
+await browser.close();
+
+const f = (x, d = 2) => (x == null ? '–' : x.toFixed(d));
+console.log(`Canvas ${SIZE}×${SIZE}, ${ROUNDS} rounds × ${FRAMES} frames per configuration, SwiftShader (CPU), ${browser.version?.() ?? ''}`);
+console.log('| mesh | mode | lmax | median ms | p90 ms | × floor | rotating light: median ms | × floor |');
+console.log('|:--|:--|--:|--:|--:|--:|--:|--:|');
+for (const r of results) console.log(`| ${r.mesh} (${r.vertices.toLocaleString('en-US')} v) | ${r.mode} | ${r.lmax ?? '–'} | ${f(r.median)} | ${f(r.p90)} | ${f(r.ratio)} | ${f(r.rotMedian)} | ${f(r.rotRatio)} |`);
+const j = arg('json', null);
+if (j) fs.writeFileSync(j, JSON.stringify({ size: SIZE, frames: FRAMES, rounds: ROUNDS, results }, null, 1));
