@@ -14,8 +14,7 @@ import {
 } from "./render/materials";
 import { DATA_TEX_WIDTH } from "./render/glsl";
 import { floatArrayTexture, imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
-import { parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
-import { autoExposure } from "./sh/window";
+import { autoExposure, parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
 
 export const MODES = ["irradiance", "unshadowed", "shadowed", "interreflected", "glossy", "shrm", "environment"] as const;
 export type Mode = (typeof MODES)[number];
