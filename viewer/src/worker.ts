@@ -66,7 +66,10 @@ const PROGRESS_MIN_TEXELS = 1 << 18;
  * run it in node without a Worker. Never throws.
  */
 export function handleRequest(msg: unknown, post: (reply: WorkerReply, transfer?: Transferable[]) => void): void {
-  const m = (msg ?? {}) as Partial<ProjectRequest & ProjectFacesRequest>;
+  /** What a message may hold; every field is checked before use. */
+  const m = (typeof msg === 'object' && msg !== null ? msg : {}) as {
+    type?: unknown; name?: unknown; names?: unknown; bytes?: unknown; buffers?: unknown; lmax?: unknown; layout?: unknown; id?: unknown;
+  };
   const id = typeof m.id === 'number' ? { id: m.id } : {};
   const name =
     m.type === 'project-faces' && Array.isArray(m.names) ? m.names.join(',') : typeof m.name === 'string' ? m.name : '(unnamed)';
@@ -79,7 +82,10 @@ export function handleRequest(msg: unknown, post: (reply: WorkerReply, transfer?
     let map: EnvMap;
     if (m.type === 'project') {
       if (!(m.bytes instanceof ArrayBuffer)) throw new Error(`${name}: the message has no file bytes (an ArrayBuffer)`);
-      map = loadProbeMap(new Uint8Array(m.bytes), name, m.layout ?? null);
+      if (m.layout !== undefined && m.layout !== null && typeof m.layout !== 'string') {
+        throw new Error(`${name}: layout must be a layout name (angular, mirrorball, vcross, hcross, latlong)`);
+      }
+      map = loadProbeMap(new Uint8Array(m.bytes), name, (m.layout as string | null | undefined) ?? null);
     } else if (m.type === 'project-faces') {
       const names = m.names;
       const buffers = m.buffers;
@@ -87,7 +93,7 @@ export function handleRequest(msg: unknown, post: (reply: WorkerReply, transfer?
         throw new Error('the faces layout needs six files (names and buffers, in the order px, nx, py, ny, pz, nz)');
       }
       if (!buffers.every((b) => b instanceof ArrayBuffer)) throw new Error(`${name}: a face has no file bytes (an ArrayBuffer)`);
-      map = loadFacesMap(buffers.map((b, k) => ({ bytes: new Uint8Array(b), name: String(names[k]) })));
+      map = loadFacesMap(buffers.map((b, k) => ({ bytes: new Uint8Array(b as ArrayBuffer), name: String(names[k]) })));
     } else {
       throw new Error(`unknown request type '${String(m.type)}' (expected 'project' or 'project-faces')`);
     }
