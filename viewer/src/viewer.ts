@@ -14,6 +14,7 @@ import {
 } from "./render/materials";
 import { DATA_TEX_WIDTH } from "./render/glsl";
 import { floatArrayTexture, imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
+import { dering } from "./sh/dering";
 import { autoExposure, parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
 
 export const MODES = ["irradiance", "unshadowed", "shadowed", "interreflected", "glossy", "shrm", "environment"] as const;
@@ -101,6 +102,8 @@ export class Viewer {
   private glossyBlendScene: THREE.Scene | null = null;
   private glossyBlendMat: THREE.RawShaderMaterial | null = null;
   private glossyKey = "";
+  private deringKey = "";
+  private deringWindow: Window = { family: "none" };
   /** Incremented whenever the light is replaced (a probe drop). */
   private lightSerial = 0;
   private shrmTex: THREE.DataTexture | null = null;
@@ -220,8 +223,18 @@ export class Viewer {
 
   /** The window at the current lmax (a bare family name resolves to its default there). */
   window(): Window {
-    if (this.windowSpec.kind === "dering") return { family: "none" };
-    return resolveWindow(this.windowSpec, this.lmax());
+    const lmax = this.lmax();
+    const spec = this.windowSpec;
+    if (spec.kind !== "dering") return resolveWindow(spec, lmax);
+    // Deringing (sh/dering.ts, the CLI's algorithm) on the unrotated light at this lmax: the
+    // window is zonal, so it commutes with the rotation, and non-negativity does not depend on it.
+    const key = `${this.lightSerial}|${lmax}|${spec.family}`;
+    if (key !== this.deringKey) {
+      const n = (lmax + 1) ** 2;
+      this.deringWindow = dering(lmax, 3, this.light.base.subarray(0, 3 * n), spec.family).window;
+      this.deringKey = key;
+    }
+    return this.deringWindow;
   }
 
   exposure(): number {
@@ -247,10 +260,15 @@ export class Viewer {
 
   setWindow(name: string): void {
     const spec = parseWindowSpec(name);
-    if (spec.kind === "dering") throw new Error(`window "${name}": deringing is not available in the viewer (use a fixed window, e.g. hanning or laplacian:lambda=0.001)`);
-    resolveWindow(spec, 2); // validate
+    const previous = [this.windowSpec, this.windowName] as const;
     this.windowSpec = spec;
     this.windowName = name.trim();
+    try {
+      this.window(); // validate (and, for dering, compute it now)
+    } catch (e) {
+      [this.windowSpec, this.windowName] = previous;
+      throw new Error(`window "${name}": ${(e as Error).message}`);
+    }
     this.invalidate();
   }
 

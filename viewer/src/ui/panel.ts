@@ -87,7 +87,7 @@ export class Panel {
 
     // Window
     this.windowSel = el("select", { id: "window" });
-    for (const w of ["none", ...WINDOW_FAMILIES]) this.windowSel.appendChild(el("option", { value: w }, w));
+    for (const w of ["none", ...WINDOW_FAMILIES, "dering"]) this.windowSel.appendChild(el("option", { value: w }, w === "dering" ? "dering (least smoothing ≥ 0)" : w));
     this.windowSel.appendChild(el("option", { value: "custom" }, "custom…"));
     this.windowText = el("input", { type: "text", id: "window-spec", placeholder: "e.g. hanning:w=6", size: "14" });
     this.windowSel.onchange = () => {
@@ -210,7 +210,7 @@ export class Panel {
     this.lmaxOut.textContent = String(v.lmax());
     this.lmax.disabled = v.mode === "shrm";
     const wn = v.windowName.toLowerCase();
-    if ((["none", ...WINDOW_FAMILIES] as string[]).includes(wn)) this.windowSel.value = wn;
+    if ((["none", ...WINDOW_FAMILIES, "dering"] as string[]).includes(wn)) this.windowSel.value = wn;
     else {
       this.windowSel.value = "custom";
       this.windowText.value = v.windowName;
