@@ -19,12 +19,12 @@ after(async () => { await s?.close(); });
 const coeffs = () => s.page.evaluate(() => window.shlight.lightCoefficients());
 const same = (a, b) => JSON.stringify(a) === JSON.stringify(b);
 
-async function waitForChange(before, timeoutMs = 120000) {
+async function waitForChange(before, name, timeoutMs = 120000) {
   const t0 = Date.now();
   for (;;) {
     const [c, st] = await s.page.evaluate(() => [window.shlight.lightCoefficients(), window.shlight.state()]);
     if (!same(c, before)) return c;
-    if (st.error) throw new Error(`the page shows an error: ${st.error}`);
+    if (st.error && st.error.includes(name)) throw new Error(`the page shows an error: ${st.error}`);
     if (Date.now() - t0 > timeoutMs) throw new Error('the coefficients did not change after the drop');
     await new Promise((r) => setTimeout(r, 250));
   }
@@ -70,7 +70,7 @@ test('a dropped probe gives the CLI\'s coefficients (1e-4 of the largest per cha
   cli = JSON.parse(fs.readFileSync(json, 'utf8')).coefficients;
   const before = await coeffs();
   await dropFile(s.page, PROBE);
-  const after = await waitForChange(before);
+  const after = await waitForChange(before, path.basename(PROBE));
   fs.writeFileSync(path.join(OUT, 'viewer_coeffs.json'), JSON.stringify(after));
   assert.ok(after.lmax >= 8, `lmax ${after.lmax}`);
   let worst = 0;
@@ -118,7 +118,7 @@ test('a good drop after a bad one clears the error', async () => {
   const before = await coeffs();
   // Back to the scene's light by dropping the other probe (grace), then check the error is gone.
   await dropFile(s.page, LIGHT);
-  await waitForChange(before);
+  await waitForChange(before, path.basename(LIGHT));
   const st = await s.page.evaluate(() => window.shlight.state());
   assert.ok(!st.error, `error still shown: ${st.error}`);
 });
