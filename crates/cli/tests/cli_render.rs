@@ -295,6 +295,25 @@ fn modes_agree_where_they_should() {
     let sm = p(&d, "shrm.pfm");
     let e = r("shrm", &["--brdf", "phong:s=8"], &sm);
     assert!(e.contains("built an SH reflection map for phong:s=8"), "{e}");
+    // A rotated light in shrm mode: the map of the unrotated light looked up at (Rᵀn, Rᵀv), the
+    // same for a map built here and for a --shrm file; close to a map built from the rotated
+    // coefficients (the two differ only by where the grid interpolates), far from no rotation.
+    let (smr, smf, smc, shf) = (p(&d, "shrm_r.pfm"), p(&d, "shrm_f.pfm"), p(&d, "shrm_c.pfm"), p(&d, "g8.shrm"));
+    r("shrm", &["--brdf", "phong:s=8", "--rotate-light", "euler-zyz:30,60,-45"], &smr);
+    ok(&shlight(&["shrm", "build", &light, "--brdf", "phong:s=8", "--epsilon", "0.02", "-o", &shf]));
+    r("shrm", &["--shrm", &shf, "--rotate-light", "euler-zyz:30,60,-45"], &smf);
+    let (c8, c8r) = (p(&d, "grace_s.json"), p(&d, "grace_sr.json"));
+    ok(&shlight(&["project", &light, "--lmax", "16", "-o", &c8]));
+    ok(&shlight(&["rotate", "--coeffs", &c8, "--euler-zyz", "30,60,-45", "-o", &c8r]));
+    let mut args = vec!["render", &mesh, "--light", &c8r, "--mode", "shrm", "--brdf", "phong:s=8", "-o", &smc];
+    args.extend_from_slice(&common);
+    ok(&shlight(&args));
+    let same = compare(&smf, &smr, "nonzero");
+    assert!(same["mean_rel_error"].as_f64().unwrap() < 0.01, "--shrm FILE and a built map rotate differently: {same}");
+    let near = compare(&smr, &smc, "nonzero");
+    assert!(near["mean_rel_error"].as_f64().unwrap() < 0.03, "rotated look-up vs map of rotated light: {near}");
+    let far = compare(&sm, &smr, "nonzero");
+    assert!(far["mean_rel_error"].as_f64().unwrap() > 0.05, "rotation changed nothing: {far}");
     let (gi, ri, si) = (read_image(Path::new(&g)).unwrap(), read_image(Path::new(&rf)).unwrap(), read_image(Path::new(&sm)).unwrap());
     assert!(image_stats(&gi).1 > 1e-3 && image_stats(&ri).1 > 1e-3 && image_stats(&si).1 > 1e-3);
     // The glossy PRT and the reflection map see the same light through the same lobe; PRT adds

@@ -76,6 +76,10 @@ const SHRM_EPSILON: f64 = 0.02;
 /// The degree of the light's spectrum the order choice looks at.
 const SHRM_SPECTRUM_LMAX: usize = 32;
 
+fn transpose(r: &Mat3) -> Mat3 {
+    [0, 1, 2].map(|i| [0, 1, 2].map(|j| r[j][i]))
+}
+
 /// The orders of an SH reflection map of `env` for `brdf` (the estimated error [`SHRM_EPSILON`],
 /// the light's spectrum up to [`SHRM_SPECTRUM_LMAX`]; `lmax` forces the lighting order), and the
 /// light's coefficients at that spectrum degree. `shlight render --mode shrm` and `shlight view`
@@ -464,7 +468,12 @@ pub fn run(a: Args) -> Result<()> {
             let map = match (shrm_file, &brdf, &shrm_choice) {
                 (Some(m), _, _) => m,
                 (None, Some(b), Some(c)) => {
-                    let m = shrm_from_choice(&base, b, c)?;
+                    // Built from the unrotated light: the rotation is applied at look-up (below).
+                    let unrotated = match &rotation {
+                        Some(r) => rotate_coeffs(&base, Some(&transpose(r))).map_err(|e| anyhow!("{e}"))?,
+                        None => base.clone(),
+                    };
+                    let m = shrm_from_choice(&unrotated, b, c)?;
                     say(format!(
                         "built an SH reflection map for {}: P_L {}, P_B {}, {}×{} grid, estimated error {:.3} ({:.2} s)",
                         b.canonical(),
@@ -480,7 +489,14 @@ pub fn run(a: Args) -> Result<()> {
                 _ => unreachable!("a BRDF or a map is given"),
             };
             let t = Instant::now();
-            let img = hits.gbuffer().shade(|p| map.shade(p.normal, p.view)).map_err(|e| anyhow!("{e}"))?;
+            // The environment turned by R seen at (n, v) is the unturned one seen at (Rᵀn, Rᵀv)
+            // (the BRDF is isotropic and the map is a function of the frame only): a map built
+            // here and a --shrm FILE rotate alike, and as the viewer rotates its map.
+            let back = |d: [f64; 3]| match &rotation {
+                Some(r) => [0, 1, 2].map(|k| r[0][k] * d[0] + r[1][k] * d[1] + r[2][k] * d[2]),
+                None => d,
+            };
+            let img = hits.gbuffer().shade(|p| map.shade(back(p.normal), back(p.view))).map_err(|e| anyhow!("{e}"))?;
             say(format!("shaded the reflection map at {} pixels in {:.3} s", hits.covered(), t.elapsed().as_secs_f64()));
             img
         }
