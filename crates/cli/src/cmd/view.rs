@@ -26,7 +26,7 @@ use std::time::Instant;
 /// The highest diffuse transfer degree the viewer draws (81 coefficients per vertex).
 pub const VIEW_MAX_LMAX: usize = 8;
 /// Size of the lat-long copy of the map shown as the "env" background.
-const BACKGROUND_SIZE: (usize, usize) = (512, 256);
+const BACKGROUND_SIZE: (usize, usize) = (1024, 512);
 
 /// Real-time relighting in the browser (WebGL2): irradiance (R&H 2001), diffuse PRT (unshadowed,
 /// shadowed, interreflected; lmax ≤ 8), glossy PRT (CPCA-compressed transfer matrices, Sloan
