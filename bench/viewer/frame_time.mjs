@@ -36,13 +36,18 @@ fs.mkdirSync(OUT, { recursive: true });
 const bundle = path.join(OUT, 'bench-baseline.js');
 await esbuild().build({ entryPoints: [path.join(HERE, 'baseline.js')], bundle: true, format: 'iife', target: 'es2020', minify: true, outfile: bundle, nodePaths: [path.join(VIEWER, 'node_modules')], logLevel: 'warning' });
 
-function exportScene(name, mesh) {
-  const dir = path.join(OUT, `${name}_l8`);
+// A second scene baked at lmax 4 natively (diffuse only): the shaders are sized by the bake's lmax,
+// so setLmax(4) on the lmax-8 scene still pays for 81 coefficients; this row shows the difference.
+const VIEW_ARGS_L4 = ['--lmax', '4', '--samples', '64', '--bounces', '2', '--seed', '1', '--no-glossy', '--no-shrm', '-q'];
+const CONFIGS_L4 = [['unshadowed', 4], ['shadowed', 4], ['interreflected', 4]];
+
+function exportScene(name, mesh, args = VIEW_ARGS, tag = 'l8') {
+  const dir = path.join(OUT, `${name}_${tag}`);
   const stamp = path.join(dir, '.args');
-  const want = JSON.stringify([fs.statSync(SHLIGHT).mtimeMs, mesh, VIEW_ARGS]);
+  const want = JSON.stringify([fs.statSync(SHLIGHT).mtimeMs, mesh, args]);
   if (!fs.existsSync(stamp) || fs.readFileSync(stamp, 'utf8') !== want) {
     const t0 = Date.now();
-    execFileSync(SHLIGHT, ['view', mesh, '--light', LIGHT, ...VIEW_ARGS, '--export', dir], { stdio: 'inherit' });
+    execFileSync(SHLIGHT, ['view', mesh, '--light', LIGHT, ...args, '--export', dir], { stdio: 'inherit' });
     fs.writeFileSync(stamp, want);
     console.error(`exported ${name} in ${((Date.now() - t0) / 1000).toFixed(1)} s`);
   }
@@ -54,7 +59,7 @@ async function measure(page, api, setup, rotating) {
   return page.evaluate(async ([api, setup, frames, rotating]) => {
     const v = window[api];
     if (setup) {
-      v.setMode(setup.mode); v.setBackground('black'); v.setWindow('none'); v.setExposure(0); v.setLmax(setup.lmax);
+      v.setMode(setup.mode); v.setBackground(setup.mode === 'environment' ? 'sh' : 'black'); v.setWindow('none'); v.setExposure(0); v.setLmax(setup.lmax);
       v.setLightRotation('axis-angle:0,1,0,0');
     }
     // gl.finish() alone did not wait for SwiftShader in the three.js baseline (0.1 ms for a 512²
@@ -78,19 +83,24 @@ const browser = await launch();
 const results = [];
 for (const name of pick) {
   const dir = exportScene(name, MESHES[name]);
+  const dir4 = exportScene(name, MESHES[name], VIEW_ARGS_L4, 'l4');
   const web = await staticServer(dir, { '/bench-baseline.html': path.join(HERE, 'baseline.html'), '/bench-baseline.js': bundle });
+  const web4 = await staticServer(dir4);
   const ctx = await browser.newContext({ deviceScaleFactor: 1, viewport: { width: SIZE + 400, height: SIZE + 200 } });
-  const viewer = await ctx.newPage(), base = await ctx.newPage();
-  for (const p of [viewer, base]) p.setDefaultTimeout(600000);
-  await viewer.goto(web.url);
-  await viewer.waitForFunction(() => window.shlight && window.shlight.ready);
-  await viewer.evaluate(async (s) => { await window.shlight.ready; window.shlight.setSize(s, s); }, SIZE);
+  const viewer = await ctx.newPage(), base = await ctx.newPage(), viewer4 = await ctx.newPage();
+  for (const p of [viewer, base, viewer4]) p.setDefaultTimeout(600000);
+  for (const [p, w] of [[viewer, web], [viewer4, web4]]) {
+    await p.goto(`${w.url}?w=${SIZE}&h=${SIZE}`);
+    await p.waitForFunction(() => window.shlight && window.shlight.ready);
+    await p.evaluate(async (s) => { await window.shlight.ready; window.shlight.setSize(s, s); }, SIZE);
+  }
   await base.goto(web.url + 'bench-baseline.html');
   await base.waitForFunction(() => window.bench && (window.bench.render || window.bench.error));
   await base.evaluate((s) => { if (window.bench.error) throw new Error(window.bench.error); window.bench.setSize(s, s); }, SIZE);
   const vertices = await viewer.evaluate(() => window.shlight.state().vertices);
   const acc = { baseline: { wall: [], own: [] } };
   for (const [mode, lmax] of CONFIGS) for (const rot of [false, true]) acc[`${mode}:${lmax}:${rot}`] = { wall: [], own: [] };
+  for (const [mode, lmax] of CONFIGS_L4) for (const rot of [false, true]) acc[`l4bake:${mode}:${lmax}:${rot}`] = { wall: [], own: [] };
   for (let r = 0; r < ROUNDS; r++) {
     await base.bringToFront();
     const b = await measure(base, 'bench', null, false);
@@ -99,6 +109,11 @@ for (const name of pick) {
     for (const [mode, lmax] of CONFIGS) for (const rot of [false, true]) {
       const m = await measure(viewer, 'shlight', { mode, lmax }, rot);
       const a = acc[`${mode}:${lmax}:${rot}`]; a.wall.push(...m.wall); a.own.push(...m.own);
+    }
+    await viewer4.bringToFront();
+    for (const [mode, lmax] of CONFIGS_L4) for (const rot of [false, true]) {
+      const m = await measure(viewer4, 'shlight', { mode, lmax }, rot);
+      const a = acc[`l4bake:${mode}:${lmax}:${rot}`]; a.wall.push(...m.wall); a.own.push(...m.own);
     }
     const err = await viewer.evaluate(() => window.shlight.state().error);
     if (err) throw new Error(`viewer error: ${err}`);
@@ -110,8 +125,13 @@ for (const name of pick) {
     const s = acc[`${mode}:${lmax}:false`], t = acc[`${mode}:${lmax}:true`];
     results.push({ mesh: name, vertices, mode, lmax, median: median(s.wall), p90: quantile(s.wall, 0.9), ratio: median(s.wall) / floor, rotMedian: median(t.wall), rotP90: quantile(t.wall, 0.9), rotRatio: median(t.wall) / floor, ownMedian: median(s.own) });
   }
+  for (const [mode, lmax] of CONFIGS_L4) {
+    const s = acc[`l4bake:${mode}:${lmax}:false`], t = acc[`l4bake:${mode}:${lmax}:true`];
+    results.push({ mesh: name, vertices, mode: `${mode} (lmax-4 bake)`, lmax, median: median(s.wall), p90: quantile(s.wall, 0.9), ratio: median(s.wall) / floor, rotMedian: median(t.wall), rotP90: quantile(t.wall, 0.9), rotRatio: median(t.wall) / floor, ownMedian: median(s.own) });
+  }
   await ctx.close();
   await web.close();
+  await web4.close();
 }
 await browser.close();
 
