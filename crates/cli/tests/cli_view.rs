@@ -121,6 +121,11 @@ fn the_scene_holds_the_clis_own_bake_and_projection() {
     assert!((f[0].as_f64().unwrap() - 1.0).abs() < 1e-12);
     assert!(doc["shrm"].is_null());
     assert_eq!(doc["initial"]["mode"], "shadowed");
+    // No local paths leak into an exported folder.
+    assert_eq!(doc["sources"]["mesh"], "bun_zipper_res4.ply");
+    assert_eq!(doc["sources"]["light"], "grace_probe.hdr");
+    let text = String::from_utf8(std::fs::read(dir.join("v/scene.json")).unwrap()).unwrap();
+    assert!(!text.contains(env!("CARGO_MANIFEST_DIR")), "scene.json holds a local path");
 }
 
 #[test]

@@ -147,6 +147,10 @@ pub struct GlossyOptions {
     pub pca: usize,
 }
 
+fn file_name(p: &Path) -> String {
+    p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
+}
+
 fn extension(p: &Path) -> String {
     p.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase()
 }
@@ -201,7 +205,7 @@ fn load_bake_input(o: &SceneOptions, say: &dyn Fn(String)) -> Result<Option<Bake
         let weld = o.weld || prt.header.flags & FLAG_WELDED != 0;
         let mesh = Mesh::load(mesh_path, &LoadOptions { weld }).map_err(|e| anyhow!("{e}"))?;
         check_mesh(&mesh, &prt.header).map_err(|e| anyhow!("{} does not match {}: {e}", mesh_path.display(), o.input.display()))?;
-        let description = format!("{} ({} transfer, lmax {})", o.input.display(), prt.header.mode.name(), prt.header.lmax);
+        let description = format!("{} ({} transfer, lmax {})", file_name(&o.input), prt.header.mode.name(), prt.header.lmax);
         say(format!("read {description}"));
         let mut input = BakeInput { mesh, transfer: transfers_of_prt(&prt), cpca: None, description };
         if prt.header.glossy_channels > 0 {
@@ -217,7 +221,7 @@ fn load_bake_input(o: &SceneOptions, say: &dyn Fn(String)) -> Result<Option<Bake
     if ext == "glb" {
         let bytes = std::fs::read(&o.input).with_context(|| format!("cannot read {}", o.input.display()))?;
         if let Some(g) = read_transfer_glb(&bytes).map_err(|e| anyhow!("{}: {e}", o.input.display()))? {
-            let description = format!("{} (GLB with {} transfer, lmax {}{})", o.input.display(), g.mode.name(), g.lmax, if g.cpca.is_some() { ", CPCA glossy transfer" } else { "" });
+            let description = format!("{} (GLB with {} transfer, lmax {}{})", file_name(&o.input), g.mode.name(), g.lmax, if g.cpca.is_some() { ", CPCA glossy transfer" } else { "" });
             say(format!("read {description}"));
             let prt_like = Transfers {
                 lmax: g.lmax,
@@ -406,17 +410,15 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
 
     let camera = PerspectiveCamera::framing(&mesh.bounds(), 1, 1).map_err(|e| anyhow!("{}: {e}", o.input.display()))?;
     let light_flat: Vec<f32> = light.as_slice().iter().map(|&v| v as f32).collect();
-    let title = format!(
-        "{} under {}",
-        o.input.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
-        o.light.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default()
-    );
+    let title = format!("{} under {}", file_name(&o.input), file_name(&o.light));
+    let bake_input_name = (!baked_here).then(|| file_name(&o.input));
     let scene = Scene {
         title,
+        // File names only: an exported folder must not leak the author's paths.
         sources: json!({
-            "mesh": o.mesh.as_ref().unwrap_or(&o.input).display().to_string(),
-            "light": o.light.display().to_string(),
-            "bake": bake_desc,
+            "mesh": file_name(o.mesh.as_ref().unwrap_or(&o.input)),
+            "light": file_name(&o.light),
+            "bake": bake_input_name,
         }),
         mesh: SceneMesh { positions: &mesh.positions, normals: &mesh.normals, triangles: &mesh.triangles, albedo: mesh.albedo.as_deref() },
         camera: json!({"eye": camera.eye, "target": camera.target, "up": camera.up, "fov": camera.fov}),
