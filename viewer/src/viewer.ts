@@ -10,7 +10,7 @@ import {
   GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, type DiffuseKind,
 } from "./lighting";
 import {
-  backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, glossyMaterial, irradianceMaterial, shrmMaterial,
+  backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, diffuseRelightMaterial, glossyMaterial, irradianceMaterial, shBackgroundMapMaterial, shrmMaterial,
 } from "./render/materials";
 import { DATA_TEX_WIDTH } from "./render/glsl";
 import { floatArrayTexture, imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
@@ -84,6 +84,19 @@ export class Viewer {
   private transferTex: THREE.DataTexture | null = null;
   /** Which diffuse mode `transferTex` holds ("" after an albedo change: rebuild). */
   private transferKey = "";
+  /** Incremented whenever `transferTex` is rebuilt (the relight pass's cache key). */
+  private transferSerial = 0;
+  /** Diffuse relight pass: per-vertex exit radiance B_p, one RGBA32F record per vertex. */
+  private diffuseTarget: THREE.WebGLRenderTarget | null = null;
+  private diffuseRelightScene: THREE.Scene | null = null;
+  private diffuseRelightMesh: THREE.Mesh | null = null;
+  private diffuseKey = "";
+  /** The SH background's lat-long map of the unrotated, windowed, truncated light. */
+  private shBgTarget: THREE.WebGLRenderTarget | null = null;
+  private shBgScene: THREE.Scene | null = null;
+  private shBgMesh: THREE.Mesh | null = null;
+  private shBgKey = "";
+  private shBgDirs: THREE.DataTexture | null = null;
   private glossyDiffuseFresh = false;
   /** CPU time of the last albedo-weighted transfer build (lighting.ts effectiveTransfer), ms. */
   transferBuildMs = 0;
@@ -153,10 +166,11 @@ export class Viewer {
     // Background: one full-screen triangle drawn first, no depth.
     const bg = new THREE.BufferGeometry();
     bg.setAttribute("position", new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
-    this.bgMat = backgroundMaterial(this.light.lmax);
+    this.bgMat = backgroundMaterial();
     this.bgMesh = new THREE.Mesh(bg, this.bgMat);
     this.bgMesh.frustumCulled = false;
-    this.bgMesh.renderOrder = -1;
+    // After the mesh, at the far plane: the depth test leaves it only the uncovered pixels.
+    this.bgMesh.renderOrder = 1;
     this.glScene.add(this.bgMesh);
     if (scene.light.background) {
       const b = scene.light.background;
@@ -401,9 +415,9 @@ export class Viewer {
       case "environment":
         return null;
       case "irradiance": {
-        const L = Math.min(GPU_MAX_LMAX, this.light.lmax);
-        const m = this.materialFor(`irradiance:${L}`, () => irradianceMaterial(L));
-        bandScaled(this.light, lmax, (L + 1) ** 2, h, lambertBandGains(lmax), m.uniforms.uIrr.value);
+        // One shader per lmax in use: (lmax+1)² basis functions per pixel, no zero terms.
+        const m = this.materialFor(`irradiance:${lmax}`, () => irradianceMaterial(lmax));
+        bandScaled(this.light, lmax, (lmax + 1) ** 2, h, lambertBandGains(lmax), m.uniforms.uIrr.value);
         m.uniforms.uExposureGain.value = gain;
         return m;
       }
@@ -411,7 +425,7 @@ export class Viewer {
       case "shadowed":
       case "interreflected": {
         const t = s.transfer!;
-        const m = this.materialFor(`diffuse:${t.lmax}`, () => diffusePrtMaterial(t.lmax));
+        const m = this.materialFor("diffuse", () => diffusePrtMaterial());
         const key = `${this.mode}`;
         if (this.transferKey !== key || !this.transferTex) {
           const tb = performance.now();
@@ -423,9 +437,15 @@ export class Viewer {
             this.transferTex = recordTexture(data, s.vertices * (t.lmax + 1) ** 2);
           }
           this.transferKey = key;
+          this.transferSerial++;
         }
-        m.uniforms.uTransfer.value = this.transferTex;
-        bandScaled(this.light, lmax, (t.lmax + 1) ** 2, h, null, m.uniforms.uLight.value);
+        // The relight pass only when the lighting, albedo (transfer), lmax or mode changed.
+        const rkey = `${this.transferSerial}|${this.lightSerial}|${Array.from(this.lightRotation).join(",")}|${lmax}|${Array.from(h).join(",")}`;
+        if (rkey !== this.diffuseKey) {
+          this.updateDiffuseRadiance(lmax, h);
+          this.diffuseKey = rkey;
+        }
+        m.uniforms.uRadiance.value = this.diffuseTarget!.texture;
         m.uniforms.uExposureGain.value = gain;
         return m;
       }
@@ -485,21 +505,96 @@ export class Viewer {
     }
   }
 
-  private prepareBackground(gain: number): void {
+  /** Update the background's uniforms (and the SH map when stale); false: black, no pass. */
+  private prepareBackground(gain: number): boolean {
+    if (this.background === "black") return false;
     const u = this.bgMat.uniforms;
     u.uExposureGain.value = gain;
-    let kind = this.background === "black" ? 0 : this.background === "sh" ? 1 : 2;
-    if (kind === 2 && (!this.envTex || this.probeLoaded)) kind = 1; // no map (or it belongs to the old light): its SH
-    u.uKind.value = kind;
-    const lmax = this.lmax();
-    const n = (this.light.lmax + 1) ** 2;
-    bandScaled(this.light, lmax, n, windowFactors(this.window(), lmax), null, u.uBgLight.value);
-    this.setPixelRay(u);
-    if (this.envTex) {
+    if (this.background === "env" && this.envTex && !this.probeLoaded) {
       u.uEnv.value = this.envTex;
       u.uEnvSize.value.set(this.scene.light.background!.width, this.scene.light.background!.height);
+    } else {
+      // "sh" (or "env" without a map of the current light): the SH reconstruction's map.
+      const lmax = this.lmax();
+      const h = windowFactors(this.window(), lmax);
+      const key = `${this.lightSerial}|${lmax}|${Array.from(h).join(",")}`;
+      if (key !== this.shBgKey) {
+        this.updateShBackground(lmax, h);
+        this.shBgKey = key;
+      }
+      u.uEnv.value = this.shBgTarget!.texture;
+      u.uEnvSize.value.set(SH_BG_WIDTH, SH_BG_HEIGHT);
     }
+    this.setPixelRay(u);
     setTransposed(u.uLightRotT.value, this.lightRotation);
+    return true;
+  }
+
+  /** A float render target of DATA_TEX_WIDTH × rows (or w × h) for a data pass. */
+  private static dataTarget(width: number, height: number): THREE.WebGLRenderTarget {
+    const t = new THREE.WebGLRenderTarget(width, height, {
+      type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter,
+      depthBuffer: false, stencilBuffer: false, generateMipmaps: false,
+    });
+    t.texture.colorSpace = THREE.NoColorSpace;
+    return t;
+  }
+
+  /** Draw `scene` (a full-screen triangle) into `target`, then back to the canvas. */
+  private dataPass(scene: THREE.Scene, target: THREE.WebGLRenderTarget): void {
+    const prev = this.renderer.getRenderTarget();
+    this.renderer.setRenderTarget(target);
+    this.renderer.render(scene, this.camera);
+    this.renderer.setRenderTarget(prev);
+  }
+
+  /**
+   * Diffuse relight pass: B_p = Σ_i T̃_p,i L'_i per vertex at the lmax in use into `diffuseTarget`
+   * (render/materials.ts `diffuseRelightMaterial`, one shader per lmax).
+   */
+  private updateDiffuseRadiance(lmax: number, h: ArrayLike<number>): void {
+    const t = this.scene.transfer!;
+    const V = this.scene.vertices;
+    if (!this.diffuseTarget) {
+      this.diffuseTarget = Viewer.dataTarget(DATA_TEX_WIDTH, recordRows(V, "diffuse exit radiance"));
+      this.diffuseRelightScene = new THREE.Scene();
+      this.diffuseRelightMesh = new THREE.Mesh(this.bgMesh.geometry);
+      this.diffuseRelightMesh.frustumCulled = false;
+      this.diffuseRelightScene.add(this.diffuseRelightMesh);
+    }
+    const m = this.materialFor(`diffuse-relight:${lmax}`, () => diffuseRelightMaterial({ lmax, stride: (t.lmax + 1) ** 2, vertices: V }));
+    m.uniforms.uTransfer.value = this.transferTex;
+    bandScaled(this.light, lmax, (lmax + 1) ** 2, h, null, m.uniforms.uLight.value);
+    this.diffuseRelightMesh!.material = m;
+    this.dataPass(this.diffuseRelightScene!, this.diffuseTarget);
+  }
+
+  /** The SH background's map: the unrotated light (windowed, truncated at lmax) per texel. */
+  private updateShBackground(lmax: number, h: ArrayLike<number>): void {
+    if (!this.shBgTarget) {
+      this.shBgTarget = Viewer.dataTarget(SH_BG_WIDTH, SH_BG_HEIGHT);
+      this.shBgScene = new THREE.Scene();
+      this.shBgMesh = new THREE.Mesh(this.bgMesh.geometry);
+      this.shBgMesh.frustumCulled = false;
+      this.shBgScene.add(this.shBgMesh);
+    }
+    const m = this.materialFor(`sh-background:${lmax}`, () => shBackgroundMapMaterial(lmax));
+    unrotatedScaled(this.light, lmax, h, m.uniforms.uBgLight.value);
+    if (!this.shBgDirs) {
+      // Texel centres' directions in the env map's convention, in f64 (render/materials.ts).
+      const W = SH_BG_WIDTH, H = SH_BG_HEIGHT, d = new Float32Array(3 * W * H);
+      for (let y = 0; y < H; y++) {
+        const p = ((y + 0.5) / H) * Math.PI;
+        for (let x = 0; x < W; x++) {
+          const a = (((x + 0.5) * 2) / W - 1) * Math.PI;
+          d.set([Math.sin(p) * Math.sin(a), Math.cos(p), -Math.sin(p) * Math.cos(a)], 3 * (y * W + x));
+        }
+      }
+      this.shBgDirs = imageTexture(d, W, H);
+    }
+    m.uniforms.uDirs.value = this.shBgDirs;
+    this.shBgMesh!.material = m;
+    this.dataPass(this.shBgScene!, this.shBgTarget);
   }
 
   private readonly vertexTextures = new Map<string, THREE.DataTexture>();
@@ -617,7 +712,7 @@ export class Viewer {
       this.mesh.visible = m !== null;
       if (m) this.mesh.material = m;
       this.mesh.geometry = this.mode === "glossy" || this.mode === "shrm" ? this.glossyMesh() : this.geometry;
-      this.prepareBackground(gain);
+      this.bgMesh.visible = this.prepareBackground(gain);
       this.updateClipPlanes();
       this.renderer.render(this.glScene, this.camera);
       // Wait for the GPU: gl.finish, plus a 1-pixel read-back (a round trip every implementation
@@ -686,6 +781,18 @@ export class Viewer {
       lastFrameMs: this.frameTimes.last,
       error: this.error,
     };
+  }
+}
+
+/** The SH background map's size (lat-long texels): fine enough to show the ringing. */
+const SH_BG_WIDTH = 512, SH_BG_HEIGHT = 256;
+
+/** `out[3i + c] = h_l L_i,c` of the *unrotated* light for l ≤ lmax ((lmax+1)² coefficients). */
+function unrotatedScaled(light: RotatedLight, lmax: number, h: ArrayLike<number>, out: Float32Array): void {
+  out.fill(0);
+  const top = Math.min(lmax, light.lmax);
+  for (let l = 0; l <= top; l++) {
+    for (let i = l * l; i < (l + 1) * (l + 1); i++) for (let c = 0; c < 3; c++) out[3 * i + c] = h[l] * light.base[3 * i + c];
   }
 }
 

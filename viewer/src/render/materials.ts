@@ -49,7 +49,8 @@ export function commonUniforms(): Record<string, THREE.IUniform> {
 
 /**
  * Irradiance (Ramamoorthi & Hanrahan 2001), per pixel: B = ρ Σ_i (Â_l h_l/π) L'_i y_i(n), n the
- * interpolated vertex normal normalized. `uIrr` holds (Â_l h_l/π) L'_i, zero above the chosen lmax.
+ * interpolated vertex normal normalized. `uIrr` holds (Â_l h_l/π) L'_i; the shader is generated for
+ * the lmax in use ((lmax+1)² basis functions per pixel, one material per lmax).
  */
 export function irradianceMaterial(lmax: number): THREE.RawShaderMaterial {
   const n = (lmax + 1) ** 2;
@@ -77,22 +78,45 @@ void main() {
 }
 
 /**
- * Diffuse PRT (Sloan et al. 2002), per vertex: B_c = Σ_i T̃_i,c L'_i,c with T̃ the transfer with
- * the albedo folded in (lighting.ts `effectiveTransfer`), fetched by gl_VertexID from `uTransfer`
- * (record vertex·n + i); B interpolated per pixel (perspective-correct, as the CPU's hit
- * barycentrics).
+ * Diffuse PRT (Sloan et al. 2002), relight pass (only when the lighting, albedo, lmax or mode
+ * changes): the exit radiance of every vertex B_p,c = Σ_i T̃_p,i,c L'_i,c, i < (lmax+1)² (the lmax
+ * in use), T̃ the transfer with the albedo folded in (lighting.ts `effectiveTransfer`, record
+ * p·stride + i of `uTransfer`, stride the bake's coefficient count), written to a float render
+ * target with one RGBA record per vertex (rgb = B_p). A full-screen triangle: fragment (x, y) is
+ * vertex y·DATA_TEX_WIDTH + x.
  */
-export function diffusePrtMaterial(lmax: number): THREE.RawShaderMaterial {
-  const n = (lmax + 1) ** 2;
-  const vs = MESH_VS_HEAD + FETCH_GLSL + `
+export function diffuseRelightMaterial(o: { lmax: number; stride: number; vertices: number }): THREE.RawShaderMaterial {
+  const n = (o.lmax + 1) ** 2;
+  const vs = `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+  const fs = FS_HEAD + FETCH_GLSL + `
 uniform highp sampler2D uTransfer;
 uniform vec3 uLight[${n}];
-out vec3 vColor;
 void main() {
-  int base = gl_VertexID * ${n};
+  int p = int(gl_FragCoord.y) * ${DATA_TEX_WIDTH} + int(gl_FragCoord.x);
+  if (p >= ${o.vertices}) { fragColor = vec4(0.0); return; }
+  int base = p * ${o.stride};
   vec3 b = vec3(0.0);
   for (int i = 0; i < ${n}; i++) b += fetchVec(uTransfer, base + i).rgb * uLight[i];
-  vColor = b;
+  fragColor = vec4(b, 1.0);
+}`;
+  const m = material(vs, fs, { uTransfer: { value: null }, uLight: { value: new Float32Array(3 * n) } });
+  m.depthTest = false;
+  m.depthWrite = false;
+  return m;
+}
+
+/**
+ * Diffuse PRT, draw pass: the vertex's exit radiance B_p from the relight pass (`uRadiance`,
+ * record gl_VertexID), interpolated per pixel (perspective-correct, as the CPU's hit barycentrics).
+ */
+export function diffusePrtMaterial(): THREE.RawShaderMaterial {
+  const vs = MESH_VS_HEAD + FETCH_GLSL + `
+uniform highp sampler2D uRadiance;
+out vec3 vColor;
+void main() {
+  vColor = fetchVec(uRadiance, gl_VertexID).rgb;
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
 }`;
   const fs = FS_HEAD + ENCODE_GLSL + `
@@ -101,7 +125,7 @@ void main() {
   if (!gl_FrontFacing) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
   fragColor = vec4(encodeOutput(vColor), 1.0);
 }`;
-  return material(vs, fs, { ...commonUniforms(), uTransfer: { value: null }, uLight: { value: new Float32Array(3 * n) } });
+  return material(vs, fs, { ...commonUniforms(), uRadiance: { value: null } });
 }
 
 /**
@@ -303,62 +327,85 @@ void main() {
 }
 
 /**
- * The background, per pixel of a full-screen triangle: the ray direction of pixel centre
- * (px, py) exactly as crates/render/src/perspective.rs (`dir = normalize(−w + x·t·aspect·u +
- * y·t·v)`, x = 2(px+½)/W − 1, y = 1 − 2(py+½)/H; gl_FragCoord has y up, so y = 2·fragCoord.y/H − 1).
- * kind 0: black; 1: the SH reconstruction Σ_i h_l L'_i y_i(d) (`uBgLight`, ringing and all);
- * 2: the lat-long map at Rᵀd, bilinear as crates/maps `EnvMap::lookup` (a = atan2(x, −z),
- * p = acos(y), fx = (a/π + 1)·W/2 − ½, fy = p/π·H − ½; x wraps, y clamps).
+ * The SH background's lat-long map (a small pass, only when the light, lmax or window changes):
+ * texel (x, y) of a W×H float target holds the reconstruction Σ_i h_l L_i y_i(s) of the
+ * *unrotated* light (`uBgLight`: windowed, truncated; ringing and all) at the direction s of its
+ * centre in the convention of the `env` map (crates/maps `EnvMap`): a = ((x+½)·2/W − 1)·π,
+ * p = (y+½)/H·π, s = (sin p sin a, cos p, −sin p cos a) (so atan2(s.x, −s.z) = a, acos(s.y) = p),
+ * read from `uDirs` (computed once on the CPU in f64: the GPU's sin and cos may be approximations
+ * whose error shows as a sub-pixel warp along the light's steep edges).
+ * The background then looks it up at Rᵀd, bilinear, exactly as the `env` map.
  */
-export function backgroundMaterial(lmax: number): THREE.RawShaderMaterial {
+export function shBackgroundMapMaterial(lmax: number): THREE.RawShaderMaterial {
   const n = (lmax + 1) ** 2;
   const vs = `
 in vec3 position;
 void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
-  const fs = FS_HEAD + ENCODE_GLSL + PIXEL_RAY_GLSL + shBasisGlsl(lmax) + `
-uniform int uKind;
+  const fs = FS_HEAD + shBasisGlsl(lmax) + `
 uniform vec3 uBgLight[${n}];
+uniform highp sampler2D uDirs;  // texel (x, y): the unit direction of its centre
+void main() {
+  vec3 s = texelFetch(uDirs, ivec2(gl_FragCoord.xy), 0).xyz;
+  float y[${n}];
+  shBasis(s, y);
+  vec3 c = vec3(0.0);
+  for (int i = 0; i < ${n}; i++) c += uBgLight[i] * y[i];
+  fragColor = vec4(c, 1.0);
+}`;
+  const m = material(vs, fs, { uBgLight: { value: new Float32Array(3 * n) }, uDirs: { value: null } });
+  m.depthTest = false;
+  m.depthWrite = false;
+  return m;
+}
+
+/**
+ * The background, per pixel of a full-screen triangle drawn after the mesh at the far plane
+ * (depth test: only pixels the mesh left uncovered run it; a black background skips the pass, the
+ * clear colour is black): the ray direction of pixel centre
+ * (px, py) exactly as crates/render/src/perspective.rs (`dir = normalize(−w + x·t·aspect·u +
+ * y·t·v)`, x = 2(px+½)/W − 1, y = 1 − 2(py+½)/H; gl_FragCoord has y up, so y = 2·fragCoord.y/H − 1);
+ * the lat-long map `uEnv` (the `env` map, or the SH reconstruction of shBackgroundMapMaterial) at
+ * Rᵀd, bilinear as crates/maps `EnvMap::lookup` (a = atan2(x, −z), p = acos(y) = atan2(|(x, z)|, y),
+ * fx = (a/π + 1)·W/2 − ½, fy = p/π·H − ½; x wraps, y clamps), with the accurate atan2 of
+ * ATAN2_GLSL (the built-in's error warps the map by a fraction of a pixel).
+ */
+export function backgroundMaterial(): THREE.RawShaderMaterial {
+  const vs = `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 1.0, 1.0); }`;
+  const fs = FS_HEAD + ENCODE_GLSL + PIXEL_RAY_GLSL + ATAN2_GLSL + `
 uniform highp sampler2D uEnv;
 uniform vec2 uEnvSize;      // map width, height (texels)
 uniform mat3 uLightRotT;
 const float PI = ${glslFloat(Math.PI)};
 vec3 envTexel(int x, int y) { return texelFetch(uEnv, ivec2(x, y), 0).rgb; }
 void main() {
-  if (uKind == 0) { fragColor = vec4(0.0, 0.0, 0.0, 1.0); return; }
   vec3 d = pixelRay();
-  vec3 c;
-  if (uKind == 1) {
-    float y[${n}];
-    shBasis(d, y);
-    c = vec3(0.0);
-    for (int i = 0; i < ${n}; i++) c += uBgLight[i] * y[i];
-  } else {
-    vec3 s = uLightRotT * d;
-    float a = atan(s.x, -s.z);
-    float p = acos(clamp(s.y, -1.0, 1.0));
-    int W = int(uEnvSize.x), H = int(uEnvSize.y);
-    float fx = (a / PI + 1.0) * 0.5 * float(W) - 0.5;
-    float fy = clamp(p / PI * float(H) - 0.5, 0.0, float(H - 1));
-    float x0f = floor(fx), y0f = floor(fy);
-    float ax = fx - x0f, ay = fy - y0f;
-    int x0 = int(x0f) % W; if (x0 < 0) x0 += W;
-    int x1 = (x0 + 1) % W;
-    int y0 = int(y0f);
-    int y1 = min(y0 + 1, H - 1);
-    vec3 ta = envTexel(x0, y0), tb = envTexel(x1, y0), tc = envTexel(x0, y1), td = envTexel(x1, y1);
-    vec3 top = ta + (tb - ta) * ax;
-    vec3 bot = tc + (td - tc) * ax;
-    c = top + (bot - top) * ay;
-  }
+  vec3 s = uLightRotT * d;
+  float a = atan2Accurate(s.x, -s.z);
+  float p = atan2Accurate(length(s.xz), s.y);
+  int W = int(uEnvSize.x), H = int(uEnvSize.y);
+  float fx = (a / PI + 1.0) * 0.5 * float(W) - 0.5;
+  float fy = clamp(p / PI * float(H) - 0.5, 0.0, float(H - 1));
+  float x0f = floor(fx), y0f = floor(fy);
+  float ax = fx - x0f, ay = fy - y0f;
+  int x0 = int(x0f) % W; if (x0 < 0) x0 += W;
+  int x1 = (x0 + 1) % W;
+  int y0 = int(y0f);
+  int y1 = min(y0 + 1, H - 1);
+  vec3 ta = envTexel(x0, y0), tb = envTexel(x1, y0), tc = envTexel(x0, y1), td = envTexel(x1, y1);
+  vec3 top = ta + (tb - ta) * ax;
+  vec3 bot = tc + (td - tc) * ax;
+  vec3 c = top + (bot - top) * ay;
   fragColor = vec4(encodeOutput(c), 1.0);
 }`;
   const m = material(vs, fs, {
     ...commonUniforms(),
-    ...pixelRayUniforms(), uKind: { value: 0 },
-    uBgLight: { value: new Float32Array(3 * n) }, uEnv: { value: null }, uEnvSize: { value: new THREE.Vector2(1, 1) },
+    ...pixelRayUniforms(),
+    uEnv: { value: null }, uEnvSize: { value: new THREE.Vector2(1, 1) },
     uLightRotT: { value: new THREE.Matrix3() },
   }, THREE.DoubleSide);
-  m.depthTest = false;
+  m.depthTest = true;
   m.depthWrite = false;
   return m;
 }
