@@ -37,6 +37,8 @@ async function load() {
   return {
     vertices: m.vertices,
     setSize(w, h) { renderer.setSize(w, h, true); camera.aspect = w / h; camera.updateProjectionMatrix(); },
+    camera() { return { eye: camera.position.toArray(), target: [...c.target], up: camera.up.toArray(), fov: camera.fov }; },
+    setCamera(k) { camera.position.set(...k.eye); camera.up.set(...k.up); camera.lookAt(...k.target); },
     render() { const t0 = performance.now(); renderer.render(scene, camera); gl.finish(); return performance.now() - t0; },
   };
 }
