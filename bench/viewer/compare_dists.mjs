@@ -1,6 +1,7 @@
 // Pixel comparison of two viewer bundles on one exported scene (a check while optimizing: the same
 // state drawn by both, canvas pixels read back, per-mode mean / max absolute 8-bit difference).
-//   node bench/viewer/compare_dists.mjs SCENE_DIR A_DIST B_DIST [--size 256] [--cases mode:lmax:bg,...]
+//   node bench/viewer/compare_dists.mjs SCENE_DIR A_DIST B_DIST [--size 256] [--cases mode:lmax:bg[:r/g/b albedo],...]
+//        [--rots 'axis-angle:0,1,0,0;…']
 import fs from 'node:fs';
 import path from 'node:path';
 import { VIEWER, arg } from './common.mjs';
@@ -10,7 +11,7 @@ import { staticServer } from '../../viewer/test/e2e/lib/server.mjs';
 const [scene, A, B] = process.argv.slice(2, 5).map((p) => path.resolve(p));
 const SIZE = Number(arg('size', 256));
 const CASES = arg('cases', 'irradiance:2:black,irradiance:8:black,unshadowed:4:black,shadowed:8:black,interreflected:4:black,glossy:4:black,shrm:null:black,environment:8:sh,environment:4:sh,environment:8:env,shadowed:4:sh')
-  .split(',').map((c) => { const [m, l, bg] = c.split(':'); return { mode: m, lmax: l === 'null' ? null : Number(l), bg }; });
+  .split(',').map((c) => { const [m, l, bg, alb] = c.split(':'); return { mode: m, lmax: l === 'null' ? null : Number(l), bg, albedo: alb ? alb.split('/').map(Number) : null }; });
 const overlay = (d) => {
   const html = fs.existsSync(path.join(d, 'index.html')) ? path.join(d, 'index.html') : path.join(VIEWER, 'index.html');
   return { '/': html, '/index.html': html, '/viewer.js': path.join(d, 'viewer.js'), '/worker.js': path.join(d, 'worker.js') };
@@ -32,6 +33,7 @@ const draw = (p, c, rot) => p.evaluate(([c, rot]) => {
   if (!v.state().modes.includes(c.mode)) return null;
   v.setMode(c.mode); v.setBackground(c.bg); v.setWindow(c.win || 'none'); v.setExposure(0); v.setLmax(c.lmax);
   v.setLightRotation(rot);
+  if (c.albedo) v.setAlbedo(c.albedo);
   v.render();
   const gl = document.querySelector('canvas').getContext('webgl2');
   const px = new Uint8Array(gl.drawingBufferWidth * gl.drawingBufferHeight * 4);

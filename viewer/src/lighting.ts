@@ -137,3 +137,43 @@ export function cpcaProject(g: GlossyTransfer, light: Float32Array, out: Float32
   }
   return out;
 }
+
+/**
+ * A grey (one-channel) diffuse transfer packed for the relight pass, every layer of the scene at
+ * once (independent of mode and albedo): layers [unshadowed?, shadowed?, bounce 1 … B], record
+ * (v·layers + layer)·q + k holds coefficients 4k … 4k+3 of that vertex and layer (zero past n),
+ * q = ⌈n/4⌉. `unshadowed` / `shadowed`: their layer index (null: absent); bounces follow shadowed.
+ */
+export interface PackedTransfer {
+  data: Float32Array;
+  layers: number;
+  q: number;
+  unshadowed: number | null;
+  shadowed: number | null;
+}
+
+export function packTransfer(t: DiffuseTransfer, vertices: number): PackedTransfer {
+  if (t.channels !== 1) throw new Error("packTransfer: a one-channel transfer only");
+  const n = (t.lmax + 1) ** 2;
+  const q = Math.ceil(n / 4);
+  const list: Float32Array[] = [];
+  const unshadowed = t.unshadowed ? list.push(t.unshadowed) - 1 : null;
+  const shadowed = t.shadowed ? list.push(t.shadowed) - 1 : null;
+  if (t.shadowed) list.push(...t.bounces);
+  const L = list.length;
+  const data = new Float32Array(vertices * L * q * 4);
+  for (let v = 0; v < vertices; v++) {
+    for (let b = 0; b < L; b++) data.set(list[b].subarray(v * n, v * n + n), (v * L + b) * q * 4);
+  }
+  return { data, layers: L, q, unshadowed, shadowed };
+}
+
+/** The light [n][3] as three vec4 arrays (red, green, blue; 4 coefficients each, zero past `nUse`). */
+export function packLight(light: Float32Array, nUse: number, out: { r: Float32Array; g: Float32Array; b: Float32Array }): void {
+  out.r.fill(0); out.g.fill(0); out.b.fill(0);
+  for (let i = 0; i < nUse; i++) {
+    out.r[i] = light[3 * i];
+    out.g[i] = light[3 * i + 1];
+    out.b[i] = light[3 * i + 2];
+  }
+}

@@ -7,10 +7,10 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Scene, SceneCamera } from "./scene";
 import {
-  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, type DiffuseKind,
+  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, packLight, packTransfer, type DiffuseKind, type PackedTransfer,
 } from "./lighting";
 import {
-  backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, diffuseRelightMaterial, glossyMaterial, irradianceMaterial, shBackgroundMapMaterial, shrmMaterial,
+  backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, diffuseRelightMaterial, diffuseRelightPackedMaterial, glossyMaterial, irradianceMaterial, shBackgroundMapMaterial, shrmMaterial,
 } from "./render/materials";
 import { DATA_TEX_WIDTH } from "./render/glsl";
 import { floatArrayTexture, imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
@@ -91,6 +91,10 @@ export class Viewer {
   private diffuseRelightScene: THREE.Scene | null = null;
   private diffuseRelightMesh: THREE.Mesh | null = null;
   private diffuseKey = "";
+  /** A grey transfer, packed once (lighting.ts packTransfer), and the per-vertex albedo texture. */
+  private packed: PackedTransfer | null = null;
+  private packedTex: THREE.DataTexture | null = null;
+  private albedoTex: THREE.DataTexture | null = null;
   /** The SH background's lat-long map of the unrotated, windowed, truncated light. */
   private shBgTarget: THREE.WebGLRenderTarget | null = null;
   private shBgScene: THREE.Scene | null = null;
@@ -302,6 +306,8 @@ export class Viewer {
     this.albedoChoice = rgb ? rgb.slice() : null;
     this.fillAlbedo();
     this.transferKey = "";
+    this.albedoTex?.dispose();
+    this.albedoTex = null;
     this.glossyDiffuseFresh = false;
     this.invalidate();
   }
@@ -427,7 +433,24 @@ export class Viewer {
         const t = s.transfer!;
         const m = this.materialFor("diffuse", () => diffusePrtMaterial());
         const key = `${this.mode}`;
-        if (this.transferKey !== key || !this.transferTex) {
+        if (t.channels === 1) {
+          // A grey transfer: packed once for every mode; the albedo applied in the relight pass.
+          if (!this.packedTex) {
+            const tb = performance.now();
+            this.packed = packTransfer(t, s.vertices);
+            this.transferBuildMs = performance.now() - tb;
+            this.packedTex = recordTexture(this.packed.data, s.vertices * this.packed.layers * this.packed.q);
+            this.packed.data = new Float32Array(0); // the texture holds its own copy
+            this.transferSerial++;
+          }
+          if (!this.albedoTex) {
+            const a = this.albedoAttr.array as Float32Array, V = s.vertices, rgba = new Float32Array(4 * V);
+            for (let v = 0; v < V; v++) rgba.set(a.subarray(3 * v, 3 * v + 3), 4 * v);
+            this.albedoTex = recordTexture(rgba, V);
+            this.transferSerial++;
+          }
+          this.transferKey = key;
+        } else if (this.transferKey !== key || !this.transferTex) {
           const tb = performance.now();
           const data = effectiveTransfer(t, this.mode as DiffuseKind, this.albedoAttr.array as Float32Array, s.vertices);
           this.transferBuildMs = performance.now() - tb;
@@ -440,7 +463,7 @@ export class Viewer {
           this.transferSerial++;
         }
         // The relight pass only when the lighting, albedo (transfer), lmax or mode changed.
-        const rkey = `${this.transferSerial}|${this.lightSerial}|${Array.from(this.lightRotation).join(",")}|${lmax}|${Array.from(h).join(",")}`;
+        const rkey = `${this.mode}|${this.transferSerial}|${this.lightSerial}|${Array.from(this.lightRotation).join(",")}|${lmax}|${Array.from(h).join(",")}`;
         if (rkey !== this.diffuseKey) {
           this.updateDiffuseRadiance(lmax, h);
           this.diffuseKey = rkey;
@@ -562,9 +585,23 @@ export class Viewer {
       this.diffuseRelightMesh.frustumCulled = false;
       this.diffuseRelightScene.add(this.diffuseRelightMesh);
     }
-    const m = this.materialFor(`diffuse-relight:${lmax}`, () => diffuseRelightMaterial({ lmax, stride: (t.lmax + 1) ** 2, vertices: V }));
-    m.uniforms.uTransfer.value = this.transferTex;
-    bandScaled(this.light, lmax, (lmax + 1) ** 2, h, null, m.uniforms.uLight.value);
+    let m: THREE.RawShaderMaterial;
+    const n = (lmax + 1) ** 2;
+    if (this.packed) {
+      const pk = this.packed;
+      const kind = this.mode as DiffuseKind;
+      const first = kind === "unshadowed" ? pk.unshadowed! : pk.shadowed!;
+      const count = kind === "interreflected" ? 1 + t.bounces.length : 1;
+      const o = { lmax, q: pk.q, layers: pk.layers, first, count, albedo: !t.albedoBaked, vertices: V };
+      m = this.materialFor(`diffuse-relight-packed:${lmax}:${first}:${count}`, () => diffuseRelightPackedMaterial(o));
+      m.uniforms.uTransfer.value = this.packedTex;
+      m.uniforms.uAlbedo.value = this.albedoTex;
+      packLight(bandScaled(this.light, lmax, n, h, null, new Float32Array(3 * n)), n, { r: m.uniforms.uLr.value, g: m.uniforms.uLg.value, b: m.uniforms.uLb.value });
+    } else {
+      m = this.materialFor(`diffuse-relight:${lmax}`, () => diffuseRelightMaterial({ lmax, stride: (t.lmax + 1) ** 2, vertices: V }));
+      m.uniforms.uTransfer.value = this.transferTex;
+      bandScaled(this.light, lmax, n, h, null, m.uniforms.uLight.value);
+    }
     this.diffuseRelightMesh!.material = m;
     this.dataPass(this.diffuseRelightScene!, this.diffuseTarget);
   }

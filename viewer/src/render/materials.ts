@@ -108,6 +108,52 @@ void main() {
 }
 
 /**
+ * Diffuse PRT relight pass for a grey transfer (lighting.ts `packTransfer`: four coefficients per
+ * texel, every layer of the scene): B_p = Σ_b ρ_p^(b+1) ⊙ (T^b_p · L') over the mode's `count`
+ * layers from `first` (one for unshadowed / shadowed: ρ ⊙ (T · L'); shadowed and each bounce alone
+ * for interreflected), ρ_p from `uAlbedo` (record p; 1 with `albedo` false: the bake holds it),
+ * L' at the lmax in use as three vec4 arrays per channel (`uLr`, `uLg`, `uLb`, zero past n).
+ * Fragment (x, y) is vertex y·DATA_TEX_WIDTH + x, as diffuseRelightMaterial.
+ */
+export function diffuseRelightPackedMaterial(o: { lmax: number; q: number; layers: number; first: number; count: number; albedo: boolean; vertices: number }): THREE.RawShaderMaterial {
+  const qn = Math.ceil((o.lmax + 1) ** 2 / 4);
+  const vs = `
+in vec3 position;
+void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+  const fs = FS_HEAD + FETCH_GLSL + `
+uniform highp sampler2D uTransfer;
+uniform highp sampler2D uAlbedo;
+uniform vec4 uLr[${qn}];
+uniform vec4 uLg[${qn}];
+uniform vec4 uLb[${qn}];
+void main() {
+  int p = int(gl_FragCoord.y) * ${DATA_TEX_WIDTH} + int(gl_FragCoord.x);
+  if (p >= ${o.vertices}) { fragColor = vec4(0.0); return; }
+  vec3 rho = ${o.albedo ? "fetchVec(uAlbedo, p).rgb" : "vec3(1.0)"};
+  vec3 w = rho;
+  vec3 b = vec3(0.0);
+  for (int l = 0; l < ${o.count}; l++) {
+    int base = (p * ${o.layers} + ${o.first} + l) * ${o.q};
+    vec3 s = vec3(0.0);
+    for (int k = 0; k < ${qn}; k++) {
+      vec4 t = fetchVec(uTransfer, base + k);
+      s += vec3(dot(t, uLr[k]), dot(t, uLg[k]), dot(t, uLb[k]));
+    }
+    b += w * s;
+    w *= rho;
+  }
+  fragColor = vec4(b, 1.0);
+}`;
+  const m = material(vs, fs, {
+    uTransfer: { value: null }, uAlbedo: { value: null },
+    uLr: { value: new Float32Array(4 * qn) }, uLg: { value: new Float32Array(4 * qn) }, uLb: { value: new Float32Array(4 * qn) },
+  });
+  m.depthTest = false;
+  m.depthWrite = false;
+  return m;
+}
+
+/**
  * Diffuse PRT, draw pass: the vertex's exit radiance B_p from the relight pass (`uRadiance`,
  * record gl_VertexID), interpolated per pixel (perspective-correct, as the CPU's hit barycentrics).
  */
