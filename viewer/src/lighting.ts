@@ -177,3 +177,44 @@ export function packLight(light: Float32Array, nUse: number, out: { r: Float32Ar
     out.b[i] = light[3 * i + 2];
   }
 }
+
+/**
+ * The CPCA assignment and weights of every (vertex, channel) pt, packed for the blend pass
+ * (render/materials.ts `cpcaBlendMaterial`): ⌈(1+pca)/4⌉ RGBA records per pt holding
+ * [k, w_0 … w_pca−1], zero-padded. Returns the floats and the record count.
+ */
+export function packAssignWeights(g: GlossyTransfer, vertices: number): { data: Float32Array; records: number } {
+  const P = g.pca, ch = g.channels, qa = Math.ceil((1 + P) / 4);
+  const records = vertices * ch * qa;
+  const data = new Float32Array(records * 4);
+  for (let pt = 0; pt < vertices * ch; pt++) {
+    const o = pt * qa * 4;
+    data[o] = g.assignment[pt];
+    for (let j = 0; j < P; j++) data[o + 1 + j] = g.weights[pt * P + j];
+  }
+  return { data, records };
+}
+
+/**
+ * Interreflected with a grey albedo (ρ_r = ρ_g = ρ_b at every vertex: no mesh colours, or the
+ * constant control): the layers folded into one grey transfer Σ_b ρ^(b+1) T^b, packed as
+ * `packTransfer` (one layer), so the relight pass fetches one layer instead of 1 + bounces.
+ * Null when the albedo is coloured somewhere (the pass then weighs each layer itself).
+ */
+export function packInterreflectedGrey(t: DiffuseTransfer, albedo: Float32Array, vertices: number): Float32Array | null {
+  if (t.channels !== 1 || !t.shadowed) return null;
+  if (!t.albedoBaked) for (let v = 0; v < vertices; v++) if (albedo[3 * v] !== albedo[3 * v + 1] || albedo[3 * v] !== albedo[3 * v + 2]) return null;
+  const n = (t.lmax + 1) ** 2, q = Math.ceil(n / 4);
+  const layers = [t.shadowed, ...t.bounces];
+  const data = new Float32Array(vertices * q * 4);
+  for (let v = 0; v < vertices; v++) {
+    const rho = t.albedoBaked ? 1 : albedo[3 * v];
+    const o = v * q * 4;
+    let pow = rho;
+    for (const layer of layers) {
+      for (let i = 0; i < n; i++) data[o + i] += pow * layer[v * n + i];
+      pow *= rho;
+    }
+  }
+  return data;
+}

@@ -7,13 +7,13 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Scene, SceneCamera } from "./scene";
 import {
-  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, packLight, packTransfer, type DiffuseKind, type PackedTransfer,
+  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, packAssignWeights, packInterreflectedGrey, packLight, packTransfer, type DiffuseKind, type PackedTransfer,
 } from "./lighting";
 import {
   backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, diffuseRelightMaterial, diffuseRelightPackedMaterial, glossyMaterial, irradianceMaterial, shBackgroundMapMaterial, shrmMaterial,
 } from "./render/materials";
 import { DATA_TEX_WIDTH } from "./render/glsl";
-import { floatArrayTexture, imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
+import { imageTexture, recordRows, recordTexture, setMaxTextureSize, updateRecordTexture } from "./render/textures";
 import { dering } from "./sh/dering";
 import { autoExposure, parseWindowSpec, resolveWindow, windowFactors, windowToString, type Window, type WindowSpec } from "./sh/window";
 
@@ -95,6 +95,9 @@ export class Viewer {
   private packed: PackedTransfer | null = null;
   private packedTex: THREE.DataTexture | null = null;
   private albedoTex: THREE.DataTexture | null = null;
+  /** Interreflected with a grey albedo: the layers folded (lighting.ts packInterreflectedGrey); "" stale. */
+  private foldedTex: THREE.DataTexture | null = null;
+  private foldedState: "" | "folded" | "coloured" = "";
   /** The SH background's lat-long map of the unrotated, windowed, truncated light. */
   private shBgTarget: THREE.WebGLRenderTarget | null = null;
   private shBgScene: THREE.Scene | null = null;
@@ -109,7 +112,6 @@ export class Viewer {
   private glossyProj: Float32Array | null = null;
   private glossyProjTex: THREE.DataTexture | null = null;
   private glossyAssignTex: THREE.DataTexture | null = null;
-  private glossyWeightsTex: THREE.DataTexture | null = null;
   private glossyDiffuseTex: THREE.DataTexture | null = null;
 
   /** Glossy and SHRM: the de-indexed mesh (per corner: its triangle's vertex indices, its vertex). */
@@ -308,6 +310,7 @@ export class Viewer {
     this.transferKey = "";
     this.albedoTex?.dispose();
     this.albedoTex = null;
+    this.foldedState = "";
     this.glossyDiffuseFresh = false;
     this.invalidate();
   }
@@ -447,6 +450,15 @@ export class Viewer {
             const a = this.albedoAttr.array as Float32Array, V = s.vertices, rgba = new Float32Array(4 * V);
             for (let v = 0; v < V; v++) rgba.set(a.subarray(3 * v, 3 * v + 3), 4 * v);
             this.albedoTex = recordTexture(rgba, V);
+            this.transferSerial++;
+          }
+          if (this.mode === "interreflected" && this.foldedState === "") {
+            const tb = performance.now();
+            const folded = packInterreflectedGrey(t, this.albedoAttr.array as Float32Array, s.vertices);
+            this.transferBuildMs = performance.now() - tb;
+            this.foldedTex?.dispose();
+            this.foldedTex = folded ? recordTexture(folded, s.vertices * this.packed!.q) : null;
+            this.foldedState = folded ? "folded" : "coloured";
             this.transferSerial++;
           }
           this.transferKey = key;
@@ -592,9 +604,12 @@ export class Viewer {
       const kind = this.mode as DiffuseKind;
       const first = kind === "unshadowed" ? pk.unshadowed! : pk.shadowed!;
       const count = kind === "interreflected" ? 1 + t.bounces.length : 1;
-      const o = { lmax, q: pk.q, layers: pk.layers, first, count, albedo: !t.albedoBaked, vertices: V };
-      m = this.materialFor(`diffuse-relight-packed:${lmax}:${first}:${count}`, () => diffuseRelightPackedMaterial(o));
-      m.uniforms.uTransfer.value = this.packedTex;
+      const folded = kind === "interreflected" && this.foldedState === "folded";
+      const o = folded
+        ? { lmax, q: pk.q, layers: 1, first: 0, count: 1, albedo: false, vertices: V }
+        : { lmax, q: pk.q, layers: pk.layers, first, count, albedo: !t.albedoBaked, vertices: V };
+      m = this.materialFor(`diffuse-relight-packed:${lmax}:${o.layers}:${o.first}:${o.count}:${o.albedo}`, () => diffuseRelightPackedMaterial(o));
+      m.uniforms.uTransfer.value = folded ? this.foldedTex : this.packedTex;
       m.uniforms.uAlbedo.value = this.albedoTex;
       packLight(bandScaled(this.light, lmax, n, h, null, new Float32Array(3 * n)), n, { r: m.uniforms.uLr.value, g: m.uniforms.uLg.value, b: m.uniforms.uLb.value });
     } else {
@@ -685,8 +700,8 @@ export class Viewer {
     const g = this.scene.glossy!;
     const V = this.scene.vertices;
     if (!this.glossyBlendMat) {
-      this.glossyAssignTex = floatArrayTexture(g.assignment);
-      this.glossyWeightsTex = floatArrayTexture(g.weights);
+      const aw = packAssignWeights(g, V);
+      this.glossyAssignTex = recordTexture(aw.data, aw.records);
       this.glossyProj = new Float32Array(g.clusters * (1 + g.pca) * g.n * 4);
       this.glossyProjTex = recordTexture(this.glossyProj, g.clusters * (1 + g.pca) * g.n);
       const rows = recordRows(V * g.n, "glossy transferred radiance");
@@ -696,8 +711,7 @@ export class Viewer {
       });
       this.glossyTarget.texture.colorSpace = THREE.NoColorSpace;
       this.glossyBlendMat = cpcaBlendMaterial({ n: g.n, pca: g.pca, channels: g.channels, vertices: V });
-      this.glossyBlendMat.uniforms.uAssign.value = this.glossyAssignTex;
-      this.glossyBlendMat.uniforms.uWeights.value = this.glossyWeightsTex;
+      this.glossyBlendMat.uniforms.uAW.value = this.glossyAssignTex;
       this.glossyBlendMat.uniforms.uProj.value = this.glossyProjTex;
       this.glossyBlendScene = new THREE.Scene();
       const tri = new THREE.Mesh(this.bgMesh.geometry, this.glossyBlendMat);

@@ -178,20 +178,23 @@ void main() {
  * Glossy PRT with CPCA (Sloan et al. 2003), pass 1 (once per lighting change): the transferred
  * incident radiance of every vertex, L'_p = P_k0 + Σ_j w_pj P_kj, written to a float render target
  * with one RGBA record per (vertex, coefficient) at p·n + i (rgb = channels). Per channel c the
- * vertex's cluster k_c (`uAssign`, [vertex][channels]) and weights (`uWeights`,
- * [vertex][channels][pca]) pick from the per-cluster products P_kj = M_kj L' (`uProj`, record
+ * vertex's cluster k_c and weights w_c,j come from `uAW`: per (vertex, channel) pt = p·channels + c,
+ * ⌈(1+pca)/4⌉ records holding the floats [k, w_0 … w_pca−1] (zero-padded; lighting.ts
+ * `packAssignWeights`), and pick from the per-cluster products P_kj = M_kj L' (`uProj`, record
  * (k(1+pca)+j)n + i, rgb = light channels; computed on the CPU: lighting.ts `cpcaProject`).
  * A full-screen triangle: fragment (x, y) is record y·DATA_TEX_WIDTH + x.
  */
 export function cpcaBlendMaterial(o: { n: number; pca: number; channels: number; vertices: number }): THREE.RawShaderMaterial {
   const { n, pca: P, channels: ch } = o;
+  const qa = Math.ceil((1 + P) / 4);
   const vs = `
 in vec3 position;
 void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
+  const fetchW = Array.from({ length: qa }, (_, k) => `    vec4 w${k} = fetchVec(uAW, wb + ${k});`).join("\n");
+  const terms = Array.from({ length: P }, (_, j) => `    v += w${(j + 1) >> 2}[${(j + 1) & 3}] * fetchVec(uProj, base + ${(j + 1) * n}).rgb;`).join("\n");
   const fs = FS_HEAD + FETCH_GLSL + `
 uniform highp sampler2D uProj;
-uniform highp sampler2D uAssign;
-uniform highp sampler2D uWeights;
+uniform highp sampler2D uAW;
 void main() {
   int rec = int(gl_FragCoord.y) * ${DATA_TEX_WIDTH} + int(gl_FragCoord.x);
   if (rec >= ${o.vertices * n}) { fragColor = vec4(0.0); return; }
@@ -199,16 +202,17 @@ void main() {
   int i = rec - p * ${n};
   vec3 lp;
   for (int c = 0; c < ${ch}; c++) {
-    int pt = p * ${ch} + c;
-    int k = int(fetchFloat(uAssign, pt) + 0.5);
+    int wb = (p * ${ch} + c) * ${qa};
+${fetchW}
+    int k = int(w0.x + 0.5);
     int base = k * ${(1 + P) * n} + i;
     vec3 v = fetchVec(uProj, base).rgb;
-    for (int j = 0; j < ${P}; j++) v += fetchFloat(uWeights, pt * ${P} + j) * fetchVec(uProj, base + (j + 1) * ${n}).rgb;
+${terms}
     ${ch === 1 ? "lp = v;" : "lp[c] = v[c];"}
   }
   fragColor = vec4(lp, 1.0);
 }`;
-  const m = material(vs, fs, { uProj: { value: null }, uAssign: { value: null }, uWeights: { value: null } });
+  const m = material(vs, fs, { uProj: { value: null }, uAW: { value: null } });
   m.depthTest = false;
   m.depthWrite = false;
   return m;
