@@ -1,8 +1,10 @@
 #!/usr/bin/env node
 // Unit tests of viewer/src/sh and viewer/src/probe: `npm run test:unit` (node test/unit/run.mjs).
 // 1. (Re)makes the CLI fixtures (test/fixtures/gen.mjs) when test/fixtures/out/ is missing or
-//    older than the shlight binary ($SHLIGHT_BIN, default ../target/release/shlight); without a
-//    binary, the tests that need fixtures are skipped (and say so).
+//    older than the shlight binary ($SHLIGHT, as the e2e tests, or $SHLIGHT_BIN; default
+//    ../target/release/shlight). Without a binary the tests that need fixtures are skipped (and say
+//    so), unless a binary was named ($SHLIGHT/$SHLIGHT_BIN, as CI does) or $CI is set: then a
+//    missing binary is an error, never a silent skip.
 // 2. Bundles every test/unit/*.test.ts with esbuild into a temporary folder and runs them with
 //    node's built-in test runner. Extra arguments go to `node --test` (e.g. --test-reporter=spec).
 import { spawnSync } from 'node:child_process';
@@ -15,7 +17,8 @@ import { build } from 'esbuild';
 const here = dirname(fileURLToPath(import.meta.url));
 const viewer = resolve(here, '../..');
 const fixtures = join(viewer, 'test/fixtures');
-const bin = resolve(process.env.SHLIGHT_BIN ?? join(viewer, '../target/release/shlight'));
+const named = process.env.SHLIGHT ?? process.env.SHLIGHT_BIN;
+const bin = resolve(named ?? join(viewer, '../target/release/shlight'));
 const manifestPath = join(fixtures, 'out/manifest.json');
 
 if (existsSync(bin)) {
@@ -35,8 +38,11 @@ if (existsSync(bin)) {
       process.exit(1);
     }
   }
+} else if (named || process.env.CI) {
+  console.error(`shlight binary not found at ${bin}: the tests against the CLI cannot run (build it with cargo build --release)`);
+  process.exit(1);
 } else {
-  console.warn(`shlight binary not found at ${bin}: tests against the CLI are skipped (set SHLIGHT_BIN)`);
+  console.warn(`shlight binary not found at ${bin}: tests against the CLI are skipped (set SHLIGHT)`);
 }
 
 const tests = readdirSync(here).filter((f) => f.endsWith('.test.ts')).sort();
