@@ -154,7 +154,16 @@ fn a_prt_glb_with_cpca_opens_in_the_viewer() {
     // The same .prt as input (with --mesh) gives the same transfer; without --mesh, a clear error.
     let o2 = dir.join("v2");
     ok(&shlight(&["view", &p(&prt), "--mesh", &data(MESH), "--light", &data(PROBE), "--no-shrm", "--clusters", "4", "--pca", "3", "--export", &p(&o2), "--quiet"]));
-    assert_eq!(Scene::read(&o2).f32s(&Scene::read(&o2).doc["transfer"]["shadowed"]), want);
+    let s2 = Scene::read(&o2);
+    assert_eq!(s2.f32s(&s2.doc["transfer"]["shadowed"]), want);
+    // A .prt input also gets the unshadowed transfer (no rays needed), as the CLI bakes it.
+    let up = dir.join("u.prt");
+    ok(&shlight(&["prt", "bake", &data(MESH), "--mode", "unshadowed", "--lmax", "3", "-o", &p(&up), "--quiet"]));
+    assert_eq!(s2.f32s(&s2.doc["transfer"]["unshadowed"]), read_prt_diffuse(&up).1);
+    // --no-glossy drops the GLB's glossy transfer.
+    let o4 = dir.join("v4");
+    ok(&shlight(&["view", &p(&glb), "--light", &data(PROBE), "--no-shrm", "--no-glossy", "--export", &p(&o4), "--quiet"]));
+    assert!(Scene::read(&o4).doc["glossy"].is_null());
     let e = shlight(&["view", &p(&prt), "--light", &data(PROBE), "--export", &p(&dir.join("v3"))]);
     assert_eq!(e.status.code(), Some(1));
     assert!(stderr(&e).contains("--mesh"), "{}", stderr(&e));

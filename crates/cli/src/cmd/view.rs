@@ -13,7 +13,7 @@ use shlight_render::perspective::PerspectiveCamera;
 use shlight_sh::zonal::phong_factors;
 use shlight_transfer::cpca::{self, CpcaFile, CpcaOptions};
 use shlight_transfer::export::{check_mesh, read_transfer_glb};
-use shlight_transfer::format::FLAG_WELDED;
+use shlight_transfer::format::{FLAG_MESH_ALBEDO, FLAG_WELDED};
 use shlight_transfer::progress::{Progress, Silent, TerminalBar};
 use shlight_transfer::{bake, Albedo, BakeOptions, Mode, PrtFile};
 use shlight_view::scene::{Scene, SceneFiles, SceneGlossy, SceneLight, SceneMesh, SceneShrm, SceneTransfer};
@@ -207,7 +207,18 @@ fn load_bake_input(o: &SceneOptions, say: &dyn Fn(String)) -> Result<Option<Bake
         check_mesh(&mesh, &prt.header).map_err(|e| anyhow!("{} does not match {}: {e}", mesh_path.display(), o.input.display()))?;
         let description = format!("{} ({} transfer, lmax {})", file_name(&o.input), prt.header.mode.name(), prt.header.lmax);
         say(format!("read {description}"));
-        let mut input = BakeInput { mesh, transfer: transfers_of_prt(&prt), cpca: None, description };
+        let mut transfer = transfers_of_prt(&prt);
+        if prt.header.mode != Mode::Unshadowed {
+            // Unshadowed transfer needs no rays (T = ρ/π Â_l y(N)): add it, with the bake's albedo,
+            // so the viewer can show what the shadows and bounces add.
+            let h = &prt.header;
+            let albedo = if h.flags & FLAG_MESH_ALBEDO != 0 { Albedo::Mesh } else { Albedo::Constant(h.albedo[..h.channels as usize].to_vec()) };
+            let tracer = mesh.tracer(o.backend).map_err(|e| anyhow!("{}: {e}", mesh_path.display()))?;
+            let ub = BakeOptions { lmax: h.lmax as usize, mode: Mode::Unshadowed, albedo, welded: weld, ..Default::default() };
+            let u = run_bake(&mesh, tracer.as_ref(), &ub, true).map_err(|e| anyhow!("{}: {e}", mesh_path.display()))?;
+            transfer.unshadowed = Some(u.prt.diffuse);
+        }
+        let mut input = BakeInput { mesh, transfer, cpca: None, description };
         if prt.header.glossy_channels > 0 {
             if let Some(g) = &o.glossy {
                 input.cpca = Some(fit_cpca(&prt, g, say)?);
@@ -377,11 +388,11 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
             cpca = Some(fit_cpca(&r.prt, g, &say)?);
         }
     }
+    if o.glossy.is_none() {
+        cpca = None; // --no-glossy also drops a GLB's glossy transfer
+    }
     let glossy_factors = match (&cpca, &o.glossy) {
-        (Some(c), g) => {
-            let phong = g.as_ref().map_or(16.0, |g| g.phong);
-            Some((phong, phong_factors(phong, c.lmax as usize).map_err(|e| anyhow!("Phong exponent {phong}: {e}"))?))
-        }
+        (Some(c), Some(g)) => Some((g.phong, phong_factors(g.phong, c.lmax as usize).map_err(|e| anyhow!("Phong exponent {}: {e}", g.phong))?)),
         _ => None,
     };
 
