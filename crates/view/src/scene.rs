@@ -20,24 +20,20 @@ impl SceneBuffer {
     /// Append f32 values of the given shape; returns the descriptor
     /// `{"offset", "length", "type": "f32", "shape"}`.
     pub fn f32s(&mut self, data: &[f32], shape: &[usize]) -> Value {
-        debug_assert_eq!(data.len(), shape.iter().product::<usize>(), "shape of {shape:?}");
-        let offset = self.bytes.len();
-        self.bytes.reserve(data.len() * 4);
-        for v in data {
-            self.bytes.extend_from_slice(&v.to_le_bytes());
-        }
-        json!({"offset": offset, "length": data.len(), "type": "f32", "shape": shape})
+        self.push(data.iter().map(|v| v.to_le_bytes()), data.len(), "f32", shape)
     }
 
     /// Append u32 values of the given shape (see [`Self::f32s`]).
     pub fn u32s(&mut self, data: &[u32], shape: &[usize]) -> Value {
-        debug_assert_eq!(data.len(), shape.iter().product::<usize>(), "shape of {shape:?}");
+        self.push(data.iter().map(|v| v.to_le_bytes()), data.len(), "u32", shape)
+    }
+
+    fn push(&mut self, words: impl Iterator<Item = [u8; 4]>, len: usize, ty: &str, shape: &[usize]) -> Value {
+        debug_assert_eq!(len, shape.iter().product::<usize>(), "shape of {shape:?}");
         let offset = self.bytes.len();
-        self.bytes.reserve(data.len() * 4);
-        for v in data {
-            self.bytes.extend_from_slice(&v.to_le_bytes());
-        }
-        json!({"offset": offset, "length": data.len(), "type": "u32", "shape": shape})
+        self.bytes.reserve(len * 4);
+        words.for_each(|w| self.bytes.extend_from_slice(&w));
+        json!({"offset": offset, "length": len, "type": ty, "shape": shape})
     }
 
     pub fn len(&self) -> usize {
