@@ -218,3 +218,22 @@ export function packInterreflectedGrey(t: DiffuseTransfer, albedo: Float32Array,
   }
   return data;
 }
+
+/**
+ * `cpcaProject`'s output (record m·n + i, rgb = light channels) repacked for the blend pass:
+ * record (m·q + s)·3 + c holds coefficients 4s … 4s+3 of matrix m, light channel c (zero past n),
+ * q = ⌈n/4⌉.
+ */
+export function packProjections(g: GlossyTransfer, proj: Float32Array, out: Float32Array): Float32Array {
+  const n = g.n, q = Math.ceil(n / 4), mats = g.clusters * (1 + g.pca);
+  out.fill(0);
+  for (let m = 0; m < mats; m++) {
+    for (let i = 0; i < n; i++) {
+      const src = 4 * (m * n + i), dst = ((m * q + (i >> 2)) * 3) * 4 + (i & 3);
+      out[dst] = proj[src];
+      out[dst + 4] = proj[src + 1];
+      out[dst + 8] = proj[src + 2];
+    }
+  }
+  return out;
+}

@@ -7,7 +7,7 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Scene, SceneCamera } from "./scene";
 import {
-  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, packAssignWeights, packInterreflectedGrey, packLight, packTransfer, type DiffuseKind, type PackedTransfer,
+  GPU_MAX_LMAX, RotatedLight, bandScaled, cpcaProject, effectiveTransfer, hasDiffuse, lambertBandGains, packAssignWeights, packInterreflectedGrey, packLight, packProjections, packTransfer, type DiffuseKind, type PackedTransfer,
 } from "./lighting";
 import {
   backgroundMaterial, cpcaBlendMaterial, diffusePrtMaterial, diffuseRelightMaterial, diffuseRelightPackedMaterial, glossyMaterial, irradianceMaterial, shBackgroundMapMaterial, shrmMaterial,
@@ -110,13 +110,14 @@ export class Viewer {
   /** CPU time of the last CPCA per-cluster projection P_kj = M_kj L', ms. */
   cpcaProjectMs = 0;
   private glossyProj: Float32Array | null = null;
+  private glossyProjPacked: Float32Array | null = null;
   private glossyProjTex: THREE.DataTexture | null = null;
   private glossyAssignTex: THREE.DataTexture | null = null;
   private glossyDiffuseTex: THREE.DataTexture | null = null;
 
   /** Glossy and SHRM: the de-indexed mesh (per corner: its triangle's vertex indices, its vertex). */
   private glossyGeometry: THREE.BufferGeometry | null = null;
-  /** Glossy pass 1 output: L'_p, one RGBA32F record per (vertex, coefficient). */
+  /** Glossy pass 1 output: L'_p, three RGBA32F targets (light channels), four coefficients per record. */
   private glossyTarget: THREE.WebGLRenderTarget | null = null;
   private glossyBlendScene: THREE.Scene | null = null;
   private glossyBlendMat: THREE.RawShaderMaterial | null = null;
@@ -496,7 +497,9 @@ export class Viewer {
         }
         const lobe = m.uniforms.uLobe.value as Float32Array;
         for (let l = 0; l <= g.lmax; l++) for (let i = l * l; i < (l + 1) ** 2; i++) lobe[i] = g.factors[l];
-        m.uniforms.uLp.value = this.glossyTarget!.texture;
+        m.uniforms.uLpR.value = this.glossyTarget!.textures[0];
+        m.uniforms.uLpG.value = this.glossyTarget!.textures[1];
+        m.uniforms.uLpB.value = this.glossyTarget!.textures[2];
         m.uniforms.uPositions.value = this.vertexTexture("positions");
         m.uniforms.uNormals.value = this.vertexTexture("normals");
         m.uniforms.uEye.value.copy(this.camera.position);
@@ -702,14 +705,16 @@ export class Viewer {
     if (!this.glossyBlendMat) {
       const aw = packAssignWeights(g, V);
       this.glossyAssignTex = recordTexture(aw.data, aw.records);
+      const q = Math.ceil(g.n / 4);
       this.glossyProj = new Float32Array(g.clusters * (1 + g.pca) * g.n * 4);
-      this.glossyProjTex = recordTexture(this.glossyProj, g.clusters * (1 + g.pca) * g.n);
-      const rows = recordRows(V * g.n, "glossy transferred radiance");
+      this.glossyProjPacked = new Float32Array(g.clusters * (1 + g.pca) * q * 3 * 4);
+      this.glossyProjTex = recordTexture(this.glossyProjPacked, g.clusters * (1 + g.pca) * q * 3);
+      const rows = recordRows(V * q, "glossy transferred radiance");
       this.glossyTarget = new THREE.WebGLRenderTarget(DATA_TEX_WIDTH, rows, {
         type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter,
-        depthBuffer: false, stencilBuffer: false, generateMipmaps: false,
+        depthBuffer: false, stencilBuffer: false, generateMipmaps: false, count: 3,
       });
-      this.glossyTarget.texture.colorSpace = THREE.NoColorSpace;
+      for (const t of this.glossyTarget.textures) t.colorSpace = THREE.NoColorSpace;
       this.glossyBlendMat = cpcaBlendMaterial({ n: g.n, pca: g.pca, channels: g.channels, vertices: V });
       this.glossyBlendMat.uniforms.uAW.value = this.glossyAssignTex;
       this.glossyBlendMat.uniforms.uProj.value = this.glossyProjTex;
@@ -720,8 +725,9 @@ export class Viewer {
     }
     const tp = performance.now();
     cpcaProject(g, light, this.glossyProj!);
+    packProjections(g, this.glossyProj!, this.glossyProjPacked!);
     this.cpcaProjectMs = performance.now() - tp;
-    updateRecordTexture(this.glossyProjTex!, this.glossyProj!);
+    updateRecordTexture(this.glossyProjTex!, this.glossyProjPacked!);
     const prev = this.renderer.getRenderTarget();
     this.renderer.setRenderTarget(this.glossyTarget);
     this.renderer.render(this.glossyBlendScene!, this.camera);

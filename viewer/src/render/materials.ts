@@ -176,41 +176,51 @@ void main() {
 
 /**
  * Glossy PRT with CPCA (Sloan et al. 2003), pass 1 (once per lighting change): the transferred
- * incident radiance of every vertex, L'_p = P_k0 + Σ_j w_pj P_kj, written to a float render target
- * with one RGBA record per (vertex, coefficient) at p·n + i (rgb = channels). Per channel c the
+ * incident radiance of every vertex, L'_p = P_k0 + Σ_j w_pj P_kj, four coefficients per fragment
+ * into three float render targets (one per light channel): record p·q + s, q = ⌈n/4⌉, holds
+ * coefficients 4s … 4s+3 of vertex p (zero past n) in target R, G, B. Per transfer channel c the
  * vertex's cluster k_c and weights w_c,j come from `uAW`: per (vertex, channel) pt = p·channels + c,
  * ⌈(1+pca)/4⌉ records holding the floats [k, w_0 … w_pca−1] (zero-padded; lighting.ts
- * `packAssignWeights`), and pick from the per-cluster products P_kj = M_kj L' (`uProj`, record
- * (k(1+pca)+j)n + i, rgb = light channels; computed on the CPU: lighting.ts `cpcaProject`).
+ * `packAssignWeights`); the per-cluster products P_kj = M_kj L' (computed on the CPU: lighting.ts
+ * `cpcaProject`, repacked by `packProjections`) are in `uProj` at record ((k(1+pca)+j)q + s)·3 + ch,
+ * ch the light channel, four coefficients per texel. With three transfer channels, light channel c
+ * takes transfer channel c (as `shlight render`).
  * A full-screen triangle: fragment (x, y) is record y·DATA_TEX_WIDTH + x.
  */
 export function cpcaBlendMaterial(o: { n: number; pca: number; channels: number; vertices: number }): THREE.RawShaderMaterial {
   const { n, pca: P, channels: ch } = o;
+  const q = Math.ceil(n / 4);
   const qa = Math.ceil((1 + P) / 4);
   const vs = `
 in vec3 position;
 void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`;
-  const fetchW = Array.from({ length: qa }, (_, k) => `    vec4 w${k} = fetchVec(uAW, wb + ${k});`).join("\n");
-  const terms = Array.from({ length: P }, (_, j) => `    v += w${(j + 1) >> 2}[${(j + 1) & 3}] * fetchVec(uProj, base + ${(j + 1) * n}).rgb;`).join("\n");
-  const fs = FS_HEAD + FETCH_GLSL + `
+  const fetchW = (c: number) => Array.from({ length: qa }, (_, k) => `  vec4 w${c}_${k} = fetchVec(uAW, (p * ${ch} + ${c}) * ${qa} + ${k});`).join("\n");
+  // Light channel l from transfer channel c: Σ_j w_c,j P_{k_c, j}[l].
+  const sum = (c: number, l: number) => {
+    const terms = [`fetchVec(uProj, base${c} + ${l})`];
+    for (let j = 0; j < P; j++) terms.push(`w${c}_${(j + 1) >> 2}[${(j + 1) & 3}] * fetchVec(uProj, base${c} + ${(j + 1) * q * 3 + l})`);
+    return terms.join("\n    + ");
+  };
+  const body: string[] = [];
+  for (let c = 0; c < ch; c++) {
+    body.push(fetchW(c));
+    body.push(`  int base${c} = ((int(w${c}_0.x + 0.5) * ${(1 + P) * q}) + s) * 3;`);
+  }
+  const out = ["oR", "oG", "oB"];
+  for (let l = 0; l < 3; l++) body.push(`  ${out[l]} = ${sum(ch === 1 ? 0 : l, l)};`);
+  const fs = `
+layout(location = 0) out vec4 oR;
+layout(location = 1) out vec4 oG;
+layout(location = 2) out vec4 oB;
+` + FETCH_GLSL + `
 uniform highp sampler2D uProj;
 uniform highp sampler2D uAW;
 void main() {
   int rec = int(gl_FragCoord.y) * ${DATA_TEX_WIDTH} + int(gl_FragCoord.x);
-  if (rec >= ${o.vertices * n}) { fragColor = vec4(0.0); return; }
-  int p = rec / ${n};
-  int i = rec - p * ${n};
-  vec3 lp;
-  for (int c = 0; c < ${ch}; c++) {
-    int wb = (p * ${ch} + c) * ${qa};
-${fetchW}
-    int k = int(w0.x + 0.5);
-    int base = k * ${(1 + P) * n} + i;
-    vec3 v = fetchVec(uProj, base).rgb;
-${terms}
-    ${ch === 1 ? "lp = v;" : "lp[c] = v[c];"}
-  }
-  fragColor = vec4(lp, 1.0);
+  if (rec >= ${o.vertices * q}) { oR = vec4(0.0); oG = vec4(0.0); oB = vec4(0.0); return; }
+  int p = rec / ${q};
+  int s = rec - p * ${q};
+${body.join("\n")}
 }`;
   const m = material(vs, fs, { uProj: { value: null }, uAW: { value: null } });
   m.depthTest = false;
@@ -229,6 +239,7 @@ ${terms}
  */
 export function glossyMaterial(o: { lmax: number; diffuseLmax: number | null }): THREE.RawShaderMaterial {
   const n = (o.lmax + 1) ** 2;
+  const q = Math.ceil(n / 4);
   const nd = o.diffuseLmax === null ? 0 : (o.diffuseLmax + 1) ** 2;
   const vs = `
 in vec3 position;
@@ -257,7 +268,9 @@ ${nd ? `  if (uKd != 0.0) {
   const fs = FS_HEAD + ENCODE_GLSL + FETCH_GLSL + PIXEL_RAY_GLSL + EXACT_HIT_GLSL + shBasisGlsl(o.lmax) + `
 flat in ivec3 vTri;
 in vec3 vDiffuse;
-uniform highp sampler2D uLp;
+uniform highp sampler2D uLpR;  // pass 1: record p·${q} + s, coefficients 4s … 4s+3, per light channel
+uniform highp sampler2D uLpG;
+uniform highp sampler2D uLpB;
 uniform float uLobe[${n}];
 uniform float uKs;
 uniform vec3 uEye;      // camera position, world
@@ -271,18 +284,22 @@ void main() {
   vec3 r = normalize(2.0 * dot(nrm, v) * nrm - v);
   float y[${n}];
   shBasis(r, y);
+  // Per quad s of four coefficients: c_l y_i(R) dotted with the barycentric blend of L'_p.
+  ivec3 vb = vTri * ${q};
   vec3 b = vec3(0.0);
-  for (int i = 0; i < ${n}; i++) {
-    vec3 lp = bc.x * fetchVec(uLp, vTri.x * ${n} + i).rgb
-            + bc.y * fetchVec(uLp, vTri.y * ${n} + i).rgb
-            + bc.z * fetchVec(uLp, vTri.z * ${n} + i).rgb;
-    b += (uLobe[i] * y[i]) * lp;
-  }
+${Array.from({ length: q }, (_, k) => {
+    const c = [0, 1, 2, 3].map((t) => (4 * k + t < n ? `uLobe[${4 * k + t}] * y[${4 * k + t}]` : "0.0")).join(", ");
+    const f = (t: string) => `bc.x * fetchVec(${t}, vb.x + ${k}) + bc.y * fetchVec(${t}, vb.y + ${k}) + bc.z * fetchVec(${t}, vb.z + ${k})`;
+    return `  {
+    vec4 cy = vec4(${c});
+    b += vec3(dot(cy, ${f("uLpR")}), dot(cy, ${f("uLpG")}), dot(cy, ${f("uLpB")}));
+  }`;
+  }).join("\n")}
   fragColor = vec4(encodeOutput(uKs * b + vDiffuse), 1.0);
 }`;
   const u: Record<string, THREE.IUniform> = {
     ...commonUniforms(), ...pixelRayUniforms(),
-    uLp: { value: null }, uLobe: { value: new Float32Array(n) }, uKs: { value: 1 },
+    uLpR: { value: null }, uLpG: { value: null }, uLpB: { value: null }, uLobe: { value: new Float32Array(n) }, uKs: { value: 1 },
     uPositions: { value: null }, uNormals: { value: null }, uEye: { value: new THREE.Vector3() },
   };
   if (nd) Object.assign(u, { uTransfer: { value: null }, uDiffuseLight: { value: new Float32Array(3 * nd) }, uKd: { value: 0 } });

@@ -1,6 +1,6 @@
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { effectiveTransfer, packAssignWeights, packInterreflectedGrey, packLight, packTransfer } from '../../src/lighting.js';
+import { effectiveTransfer, packAssignWeights, packInterreflectedGrey, packLight, packProjections, packTransfer } from '../../src/lighting.js';
 import type { DiffuseTransfer, GlossyTransfer } from '../../src/scene.js';
 
 // A small random grey transfer: 5 vertices, lmax 2 (n = 9: two full texels and one with 1 of 4).
@@ -94,5 +94,22 @@ test('packed CPCA assignment and weights: [k, w_0 … w_pca−1] per (vertex, ch
     assert.equal(data[pt * 8], assignment[pt]);
     for (let j = 0; j < pca; j++) assert.equal(data[pt * 8 + 1 + j], weights[pt * pca + j]);
     assert.equal(data[pt * 8 + 7], 0);
+  }
+});
+
+test('packed CPCA products: record (m·q + s)·3 + c holds coefficients 4s … 4s+3 of matrix m, light channel c', () => {
+  const clusters = 2, pca = 1, n = 9, q = 3, mats = clusters * (1 + pca);
+  const g = { clusters, pca, n } as unknown as GlossyTransfer;
+  const proj = Float32Array.from({ length: mats * n * 4 }, (_, i) => i + 1);
+  const out = packProjections(g, proj, new Float32Array(mats * q * 3 * 4).fill(-1));
+  for (let m = 0; m < mats; m++) {
+    for (let s = 0; s < q; s++) {
+      for (let c = 0; c < 3; c++) {
+        for (let k = 0; k < 4; k++) {
+          const i = 4 * s + k;
+          assert.equal(out[((m * q + s) * 3 + c) * 4 + k], i < n ? proj[4 * (m * n + i) + c] : 0);
+        }
+      }
+    }
   }
 });
