@@ -170,7 +170,7 @@ export class Viewer {
     this.glScene.add(this.mesh);
     this.fillAlbedo();
 
-    // Background: one full-screen triangle drawn first, no depth.
+    // Background: one full-screen triangle at the far plane (render/materials.ts backgroundMaterial).
     const bg = new THREE.BufferGeometry();
     bg.setAttribute("position", new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
     this.bgMat = backgroundMaterial();
