@@ -26,6 +26,12 @@ export function recordTexture(rgba: Float32Array, texels: number): THREE.DataTex
   const height = recordRows(texels);
   const data = new Float32Array(width * height * 4);
   data.set(rgba.subarray(0, Math.min(rgba.length, data.length)));
+  return nearestFloatTexture(data, width, height);
+}
+
+/** An RGBA32F texture of `data` (W×H texels) read with texelFetch: no filtering, mipmaps, flip or
+ *  colour management. */
+function nearestFloatTexture(data: Float32Array, width: number, height: number): THREE.DataTexture {
   const t = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.FloatType);
   t.minFilter = THREE.NearestFilter;
   t.magFilter = THREE.NearestFilter;
@@ -60,12 +66,5 @@ export function imageTexture(rgb: Float32Array, width: number, height: number): 
     data[4 * i + 2] = rgb[3 * i + 2];
     data[4 * i + 3] = 1;
   }
-  const t = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.FloatType);
-  t.minFilter = THREE.NearestFilter;
-  t.magFilter = THREE.NearestFilter;
-  t.generateMipmaps = false;
-  t.flipY = false;
-  t.colorSpace = THREE.NoColorSpace;
-  t.needsUpdate = true;
-  return t;
+  return nearestFloatTexture(data, width, height);
 }
