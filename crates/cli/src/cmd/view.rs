@@ -306,7 +306,14 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
     // The light first: a bad light fails before any bake.
     let t = Instant::now();
     let env = load_light(&o.light, o.layout.as_deref(), o.sanitize, None)?;
-    let light = to_rgb(&env.coeffs(VIEW_MAX_LMAX).map_err(|e| anyhow!("{}: {e}", o.light.display()))?).map_err(|e| anyhow!("{}: {e}", o.light.display()))?;
+    // One projection serves both: the reflection map's order choice needs the light to lmax 32,
+    // whose first bands are the viewer's lmax-8 light.
+    let shrm_orders_probe = brdf.as_ref().map(|b| shrm_orders(&env, &o.light, b, None)).transpose()?;
+    let light8 = match &shrm_orders_probe {
+        Some((_, probe)) => probe.with_lmax(VIEW_MAX_LMAX).map_err(|e| anyhow!("{e}"))?,
+        None => env.coeffs(VIEW_MAX_LMAX).map_err(|e| anyhow!("{}: {e}", o.light.display()))?,
+    };
+    let light = to_rgb(&light8).map_err(|e| anyhow!("{}: {e}", o.light.display()))?;
     let background = match &env {
         Environment::Map { map, .. } => {
             let (w, h) = BACKGROUND_SIZE;
@@ -397,10 +404,9 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
     };
 
     // The reflection map, built exactly as `shlight render --mode shrm` builds it.
-    let shrm = match &brdf {
-        Some(b) => {
+    let shrm = match (&brdf, shrm_orders_probe) {
+        (Some(b), Some((c, probe))) => {
             let t = Instant::now();
-            let (c, probe) = shrm_orders(&env, &o.light, b, None)?;
             let base = if probe.lmax() >= c.lmax { probe } else { env.coeffs(c.lmax).map_err(|e| anyhow!("{}: {e}", o.light.display()))? };
             let m = shrm_from_choice(&to_rgb(&base).map_err(|e| anyhow!("{e}"))?, b, &c)?;
             let msg = format!(
@@ -416,7 +422,7 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
             notes.push(msg);
             Some(m)
         }
-        None => None,
+        _ => None,
     };
 
     let camera = PerspectiveCamera::framing(&mesh.bounds(), 1, 1).map_err(|e| anyhow!("{}: {e}", o.input.display()))?;
