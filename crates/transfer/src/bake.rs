@@ -46,6 +46,7 @@ use shlight_sh::quadrature::SphereQuadrature;
 use shlight_sh::rng::Rng;
 use shlight_sh::zonal::clamped_cosine_factors;
 use std::f32::consts::PI;
+use std::ops::Range;
 use std::time::Instant;
 
 /// Where the per-vertex albedo comes from.
@@ -226,7 +227,20 @@ struct AlbedoOf<'a> {
     constant: [f32; 3],
 }
 
-impl AlbedoOf<'_> {
+impl<'a> AlbedoOf<'a> {
+    fn new(mesh: &'a Mesh, o: &BakeOptions) -> Self {
+        AlbedoOf {
+            mesh: match o.albedo {
+                Albedo::Mesh => mesh.albedo.as_deref(),
+                Albedo::Constant(_) => None,
+            },
+            constant: match &o.albedo {
+                Albedo::Constant(v) if v.len() == 3 => [v[0], v[1], v[2]],
+                Albedo::Constant(v) => [v[0], 0.0, 0.0],
+                Albedo::Mesh => [0.0; 3],
+            },
+        }
+    }
     #[inline]
     fn get(&self, v: usize, c: usize) -> f32 {
         match self.mesh {
@@ -368,150 +382,301 @@ fn merge_row(row: &mut Vec<(u32, f32)>, out: &mut Vec<(u32, f32)>) -> u32 {
     (out.len() - start) as u32
 }
 
-/// Bake transfer for `mesh` with `tracer` (built over the same mesh's triangles).
-pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn Progress) -> Result<BakeResult, TransferError> {
-    let t_start = Instant::now();
-    let (channels, ng, ns) = check(mesh, o)?;
-    let nv = mesh.positions.len();
+/// What the diffuse pass gives for one vertex range `start..end` (see [`bake_diffuse_range`]):
+/// everything the driver of a split bake needs to combine the ranges into the whole mesh's
+/// transfer, byte-identical to [`bake`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct DiffusePart {
+    /// First vertex of the range.
+    pub start: usize,
+    /// One past the last vertex of the range.
+    pub end: usize,
+    pub lmax: usize,
+    /// Baked in interreflected mode: the part carries gather rows.
+    pub interreflected: bool,
+    /// `(1/π) Σ_k w_k V(s_k) y_i(s_k)` per vertex of the range, `(end − start) × (lmax+1)²`
+    /// (the albedo is not applied yet).
+    pub g: Vec<f32>,
+    /// Interreflected mode: each vertex's gather row length, then the rows concatenated as
+    /// (vertex q of the whole mesh, Σ w_k β_q / π). Empty otherwise.
+    pub gather_lens: Vec<u32>,
+    pub gather: Vec<(u32, f32)>,
+    /// Rays traced, rays that hit something, rays that hit a back face.
+    pub rays: u64,
+    pub blocked: u64,
+    pub back: u64,
+}
+
+const PART_MAGIC: &[u8; 8] = b"SHLDPRT1";
+
+impl DiffusePart {
+
+    /// A compact little-endian encoding (for shipping a part between processes):
+    /// magic, then u64 start, end, lmax, rays, blocked, back, has-gather (0/1), gather length,
+    /// then g (f32), gather_lens (u32, when has-gather), gather (u32, f32 pairs).
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut b = Vec::with_capacity(72 + self.g.len() * 4 + self.gather_lens.len() * 4 + self.gather.len() * 8);
+        b.extend_from_slice(PART_MAGIC);
+        for v in [self.start as u64, self.end as u64, self.lmax as u64, self.rays, self.blocked, self.back, self.interreflected as u64, self.gather.len() as u64] {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        self.g.iter().for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+        self.gather_lens.iter().for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+        for (q, w) in &self.gather {
+            b.extend_from_slice(&q.to_le_bytes());
+            b.extend_from_slice(&w.to_le_bytes());
+        }
+        b
+    }
+
+    /// Decode [`DiffusePart::to_bytes`], checking every size against the bytes present.
+    pub fn from_bytes(b: &[u8]) -> Result<DiffusePart, TransferError> {
+        let bad = |what: &str| TransferError::new(format!("not a diffuse bake part: {what}"));
+        if b.len() < 72 || &b[..8] != PART_MAGIC {
+            return Err(bad("bad magic or too short"));
+        }
+        let u = |i: usize| u64::from_le_bytes(b[8 + 8 * i..16 + 8 * i].try_into().expect("8 bytes"));
+        let (start, end, lmax, rays, blocked, back, has_gather, ng) = (u(0), u(1), u(2), u(3), u(4), u(5), u(6), u(7));
+        if end < start || end > u32::MAX as u64 || lmax as usize > MAX_LMAX || has_gather > 1 || (has_gather == 0 && ng > 0) {
+            return Err(bad("bad range, lmax or gather flag"));
+        }
+        let with_gather = has_gather == 1;
+        let nv = end - start;
+        let n = (lmax + 1) * (lmax + 1);
+        let rest = (b.len() - 72) as u128;
+        let need = (nv as u128) * (n as u128) * 4 + if with_gather { nv as u128 * 4 + ng as u128 * 8 } else { 0 };
+        if need != rest {
+            return Err(bad(&format!("{} bytes of data, the header needs {need}", rest)));
+        }
+        let (nv, n, ng) = (nv as usize, n as usize, ng as usize);
+        let mut off = 72;
+        let f32s = |count: usize, off: &mut usize| -> Vec<f32> {
+            let v = b[*off..*off + 4 * count].chunks_exact(4).map(|c| f32::from_le_bytes(c.try_into().expect("4 bytes"))).collect();
+            *off += 4 * count;
+            v
+        };
+        let g = f32s(nv * n, &mut off);
+        let (mut gather_lens, mut gather) = (Vec::new(), Vec::new());
+        if with_gather {
+            gather_lens = b[off..off + 4 * nv].chunks_exact(4).map(|c| u32::from_le_bytes(c.try_into().expect("4 bytes"))).collect();
+            off += 4 * nv;
+            gather = b[off..off + 8 * ng]
+                .chunks_exact(8)
+                .map(|c| (u32::from_le_bytes(c[..4].try_into().expect("4 bytes")), f32::from_le_bytes(c[4..].try_into().expect("4 bytes"))))
+                .collect();
+            if gather_lens.iter().map(|&l| l as u64).sum::<u64>() != ng as u64 {
+                return Err(bad("gather row lengths do not add up"));
+            }
+        }
+        Ok(DiffusePart { start: start as usize, end: end as usize, lmax: lmax as usize, interreflected: with_gather, g, gather_lens, gather, rays, blocked, back })
+    }
+}
+
+/// Check a vertex range against the mesh.
+fn check_range(nv: usize, range: &Range<usize>) -> Result<(), TransferError> {
+    if range.start > range.end || range.end > nv {
+        return Err(TransferError::new(format!("vertex range {}..{} is outside the mesh's 0..{nv}", range.start, range.end)));
+    }
+    Ok(())
+}
+
+/// The diffuse pass over the vertices `range` (pass 1 of [`bake`]): direct transfer and, when
+/// interreflecting, the gather rows of the blocked rays. Every vertex draws from its own random
+/// stream, so any split of `0..vertices` into ranges gives, once combined by [`combine_diffuse`],
+/// exactly the bytes of one whole bake.
+pub fn bake_diffuse_range(
+    mesh: &Mesh,
+    tracer: &dyn RayTracer,
+    o: &BakeOptions,
+    range: Range<usize>,
+    progress: &dyn Progress,
+) -> Result<DiffusePart, TransferError> {
+    let (_, _, ns) = check(mesh, o)?;
+    check_range(mesh.positions.len(), &range)?;
     let n = (o.lmax + 1) * (o.lmax + 1);
     let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
-    let albedo = AlbedoOf {
-        mesh: match o.albedo {
-            Albedo::Mesh => mesh.albedo.as_deref(),
-            Albedo::Constant(_) => None,
-        },
-        constant: match &o.albedo {
-            Albedo::Constant(v) if v.len() == 3 => [v[0], v[1], v[2]],
-            Albedo::Constant(v) => [v[0], 0.0, 0.0],
-            Albedo::Mesh => [0.0; 3],
-        },
-    };
     let interreflect = o.mode == Mode::Interreflected;
-    let mut stats = BakeStats::default();
+    let (r0, r1) = (range.start, range.end);
+    let mut part = DiffusePart { start: r0, end: r1, lmax: o.lmax, interreflected: interreflect, g: vec![0.0; (r1 - r0) * n], gather_lens: Vec::new(), gather: Vec::new(), rays: 0, blocked: 0, back: 0 };
+    if o.mode == Mode::Unshadowed {
+        // Exact: (1/π) Â_l y_i(N).
+        let a = clamped_cosine_factors(o.lmax);
+        part.g.par_chunks_mut(n).zip(mesh.normals[r0..r1].par_iter()).for_each(|(gv, nrm)| {
+            let mut y = vec![0.0f64; n];
+            eval_basis(o.lmax, [nrm[0] as f64, nrm[1] as f64, nrm[2] as f64], &mut y).expect("lmax checked");
+            for l in 0..=o.lmax {
+                for i in l * l..(l + 1) * (l + 1) {
+                    gv[i] = (a[l] / std::f64::consts::PI * y[i]) as f32;
+                }
+            }
+        });
+        return Ok(part);
+    }
     let tri_normals: Vec<[f32; 3]> = if interreflect { (0..mesh.triangles.len()).map(|t| mesh.geometric_normal(t)).collect() } else { Vec::new() };
+    progress.stage("diffuse rays", ((r1 - r0) * ns) as u64, "rays");
+    let chunks: Vec<DiffuseChunk> = (0..(r1 - r0).div_ceil(CHUNK))
+        .into_par_iter()
+        .map_init(
+            || Scratch::new(n),
+            |s, ci| {
+                let (v0, v1) = (r0 + ci * CHUNK, (r0 + (ci + 1) * CHUNK).min(r1));
+                let mut out = DiffuseChunk { g: vec![0.0; (v1 - v0) * n], entries: Vec::new(), lens: Vec::new(), blocked: 0, back: 0, rays: 0 };
+                if progress.cancelled() {
+                    return out;
+                }
+                for v in v0..v1 {
+                    let nrm = mesh.normals[v];
+                    diffuse_set(v, nrm, o, ns, &mut s.dirs, &mut s.w);
+                    make_rays(mesh.positions[v], nrm, &s.dirs, eps, &mut s.rays);
+                    let k = s.rays.len();
+                    out.rays += k as u64;
+                    s.acc.iter_mut().for_each(|a| *a = 0.0);
+                    s.row.clear();
+                    s.trace(tracer, interreflect);
+                    for j in 0..k {
+                        let d = s.dirs[j];
+                        let blocked = if interreflect {
+                            if let Some(h) = s.hits[j] {
+                                let t = h.triangle as usize;
+                                if dot3(tri_normals[t], d) < 0.0 {
+                                    let wk = s.w[j] / PI;
+                                    let tri = mesh.triangles[t];
+                                    s.row.push((tri[0], wk * (1.0 - h.u - h.v)));
+                                    s.row.push((tri[1], wk * h.u));
+                                    s.row.push((tri[2], wk * h.v));
+                                } else {
+                                    out.back += 1;
+                                }
+                                true
+                            } else {
+                                false
+                            }
+                        } else {
+                            s.occ[j]
+                        };
+                        if blocked {
+                            out.blocked += 1;
+                        } else {
+                            s.vis.push(d);
+                            s.visw.push(s.w[j]);
+                        }
+                    }
+                    // Σ w_k y(s_k) over the unblocked directions: the basis of all of them
+                    // at once (SIMD across directions), then weighted column sums in f32
+                    // blocks of 64 rows added into f64.
+                    let kv = s.vis.len();
+                    s.ybatch.resize(kv * n, 0.0);
+                    eval_basis_batch_serial(o.lmax, &s.vis, &mut s.ybatch).expect("lmax checked");
+                    for (rows, ws) in s.ybatch.chunks(64 * n).zip(s.visw.chunks(64)) {
+                        s.acc32.iter_mut().for_each(|a| *a = 0.0);
+                        for (row, &wk) in rows.chunks_exact(n).zip(ws) {
+                            for (a, y) in s.acc32.iter_mut().zip(row) {
+                                *a += wk * y;
+                            }
+                        }
+                        for (a, b) in s.acc.iter_mut().zip(&s.acc32) {
+                            *a += *b as f64;
+                        }
+                    }
+                    let gv = &mut out.g[(v - v0) * n..(v - v0 + 1) * n];
+                    for (gi, a) in gv.iter_mut().zip(&s.acc) {
+                        *gi = (a / std::f64::consts::PI) as f32;
+                    }
+                    if interreflect {
+                        let len = merge_row(&mut s.row, &mut out.entries);
+                        out.lens.push(len);
+                    }
+                }
+                progress.advance(out.rays);
+                out
+            },
+        )
+        .collect();
+    progress.finish_stage();
+    if progress.cancelled() {
+        return Err(TransferError::interrupted());
+    }
+    if interreflect {
+        part.gather_lens.reserve(r1 - r0);
+        part.gather.reserve(chunks.iter().map(|c| c.entries.len()).sum());
+    }
+    for (ci, c) in chunks.into_iter().enumerate() {
+        let v0 = ci * CHUNK;
+        part.g[v0 * n..v0 * n + c.g.len()].copy_from_slice(&c.g);
+        part.blocked += c.blocked;
+        part.back += c.back;
+        part.rays += c.rays;
+        if interreflect {
+            part.gather_lens.extend_from_slice(&c.lens);
+            part.gather.extend_from_slice(&c.entries);
+        }
+    }
+    Ok(part)
+}
 
-    // ---- Pass 1: direct (shadowed) transfer, and the gather matrix of the hits. ----
-    let t0 = Instant::now();
+/// The whole mesh's diffuse transfer from its diffuse parts (in any order; together they must
+/// tile `0..vertices` exactly): `T⁰ = ρ g`, then the bounces `T^b = diag(ρ) W T^{b−1}`.
+/// Returns the total transfer `[vertex][channel][coeff]`, and `T⁰ … T^B` when `o.keep_bounces`.
+/// Fills the diffuse counters and the bounce timings of `stats`.
+pub fn combine_diffuse(
+    mesh: &Mesh,
+    o: &BakeOptions,
+    mut parts: Vec<DiffusePart>,
+    progress: &dyn Progress,
+    stats: &mut BakeStats,
+) -> Result<(Vec<f32>, Vec<Vec<f32>>), TransferError> {
+    let (channels, _, _) = check(mesh, o)?;
+    let nv = mesh.positions.len();
+    let n = (o.lmax + 1) * (o.lmax + 1);
+    let interreflect = o.mode == Mode::Interreflected;
+    parts.sort_by_key(|p| (p.start, p.end));
+    let mut next_vertex = 0;
+    for p in &parts {
+        let bad = |what: String| TransferError::new(format!("diffuse part {}..{}: {what}", p.start, p.end));
+        if p.start != next_vertex {
+            return Err(bad(format!("the parts do not tile the mesh's vertices (expected one starting at {next_vertex})")));
+        }
+        if p.lmax != o.lmax || p.g.len() != (p.end - p.start) * n {
+            return Err(bad(format!("baked at lmax {}, the options say {}", p.lmax, o.lmax)));
+        }
+        let want_rows = if interreflect { p.end - p.start } else { 0 };
+        if p.interreflected != interreflect || p.gather_lens.len() != want_rows || p.gather_lens.iter().map(|&l| l as usize).sum::<usize>() != p.gather.len() {
+            return Err(bad("its gather rows do not fit the options' mode".into()));
+        }
+        if p.gather.iter().any(|&(q, _)| q as usize >= nv) {
+            return Err(bad(format!("a gather row names a vertex outside 0..{nv}")));
+        }
+        next_vertex = p.end;
+    }
+    if next_vertex != nv {
+        return Err(TransferError::new(format!("the diffuse parts cover vertices 0..{next_vertex} of 0..{nv}")));
+    }
+    let albedo = AlbedoOf::new(mesh, o);
     let mut g = vec![0.0f32; nv * n];
     let mut gather_off: Vec<usize> = Vec::new();
     let mut gather: Vec<(u32, f32)> = Vec::new();
-    match o.mode {
-        Mode::Unshadowed => {
-            // Exact: (1/π) Â_l y_i(N).
-            let a = clamped_cosine_factors(o.lmax);
-            g.par_chunks_mut(n).zip(mesh.normals.par_iter()).for_each(|(gv, nrm)| {
-                let mut y = vec![0.0f64; n];
-                eval_basis(o.lmax, [nrm[0] as f64, nrm[1] as f64, nrm[2] as f64], &mut y).expect("lmax checked");
-                for l in 0..=o.lmax {
-                    for i in l * l..(l + 1) * (l + 1) {
-                        gv[i] = (a[l] / std::f64::consts::PI * y[i]) as f32;
-                    }
-                }
-            });
-        }
-        Mode::Shadowed | Mode::Interreflected => {
-            progress.stage("diffuse rays", (nv * ns) as u64, "rays");
-            let chunks: Vec<DiffuseChunk> = (0..nv.div_ceil(CHUNK))
-                .into_par_iter()
-                .map_init(
-                    || Scratch::new(n),
-                    |s, ci| {
-                        let (v0, v1) = (ci * CHUNK, ((ci + 1) * CHUNK).min(nv));
-                        let mut out = DiffuseChunk { g: vec![0.0; (v1 - v0) * n], entries: Vec::new(), lens: Vec::new(), blocked: 0, back: 0, rays: 0 };
-                        for v in v0..v1 {
-                            let nrm = mesh.normals[v];
-                            diffuse_set(v, nrm, o, ns, &mut s.dirs, &mut s.w);
-                            make_rays(mesh.positions[v], nrm, &s.dirs, eps, &mut s.rays);
-                            let k = s.rays.len();
-                            out.rays += k as u64;
-                            s.acc.iter_mut().for_each(|a| *a = 0.0);
-                            s.row.clear();
-                            s.trace(tracer, interreflect);
-                            for j in 0..k {
-                                let d = s.dirs[j];
-                                let blocked = if interreflect {
-                                    if let Some(h) = s.hits[j] {
-                                        let t = h.triangle as usize;
-                                        if dot3(tri_normals[t], d) < 0.0 {
-                                            let wk = s.w[j] / PI;
-                                            let tri = mesh.triangles[t];
-                                            s.row.push((tri[0], wk * (1.0 - h.u - h.v)));
-                                            s.row.push((tri[1], wk * h.u));
-                                            s.row.push((tri[2], wk * h.v));
-                                        } else {
-                                            out.back += 1;
-                                        }
-                                        true
-                                    } else {
-                                        false
-                                    }
-                                } else {
-                                    s.occ[j]
-                                };
-                                if blocked {
-                                    out.blocked += 1;
-                                } else {
-                                    s.vis.push(d);
-                                    s.visw.push(s.w[j]);
-                                }
-                            }
-                            // Σ w_k y(s_k) over the unblocked directions: the basis of all of them
-                            // at once (SIMD across directions), then weighted column sums in f32
-                            // blocks of 64 rows added into f64.
-                            let kv = s.vis.len();
-                            s.ybatch.resize(kv * n, 0.0);
-                            eval_basis_batch_serial(o.lmax, &s.vis, &mut s.ybatch).expect("lmax checked");
-                            for (rows, ws) in s.ybatch.chunks(64 * n).zip(s.visw.chunks(64)) {
-                                s.acc32.iter_mut().for_each(|a| *a = 0.0);
-                                for (row, &wk) in rows.chunks_exact(n).zip(ws) {
-                                    for (a, y) in s.acc32.iter_mut().zip(row) {
-                                        *a += wk * y;
-                                    }
-                                }
-                                for (a, b) in s.acc.iter_mut().zip(&s.acc32) {
-                                    *a += *b as f64;
-                                }
-                            }
-                            let gv = &mut out.g[(v - v0) * n..(v - v0 + 1) * n];
-                            for (gi, a) in gv.iter_mut().zip(&s.acc) {
-                                *gi = (a / std::f64::consts::PI) as f32;
-                            }
-                            if interreflect {
-                                let len = merge_row(&mut s.row, &mut out.entries);
-                                out.lens.push(len);
-                            }
-                        }
-                        progress.advance(out.rays);
-                        out
-                    },
-                )
-                .collect();
-            progress.finish_stage();
-            let (mut blocked, mut back) = (0u64, 0u64);
-            if interreflect {
-                gather_off.reserve(nv + 1);
-                gather_off.push(0);
-                gather.reserve(chunks.iter().map(|c| c.entries.len()).sum());
+    let (mut blocked, mut back, mut rays) = (0u64, 0u64, 0u64);
+    if interreflect {
+        gather_off.reserve(nv + 1);
+        gather_off.push(0);
+        gather.reserve(parts.iter().map(|p| p.gather.len()).sum());
+    }
+    for p in parts {
+        g[p.start * n..p.end * n].copy_from_slice(&p.g);
+        blocked += p.blocked;
+        back += p.back;
+        rays += p.rays;
+        if interreflect {
+            for len in &p.gather_lens {
+                gather_off.push(gather_off.last().copied().unwrap_or(0) + *len as usize);
             }
-            for (ci, c) in chunks.into_iter().enumerate() {
-                let v0 = ci * CHUNK;
-                g[v0 * n..v0 * n + c.g.len()].copy_from_slice(&c.g);
-                blocked += c.blocked;
-                back += c.back;
-                stats.diffuse_rays += c.rays;
-                if interreflect {
-                    for len in &c.lens {
-                        gather_off.push(gather_off.last().copied().unwrap_or(0) + *len as usize);
-                    }
-                    gather.extend_from_slice(&c.entries);
-                }
-            }
-            stats.blocked_fraction = blocked as f64 / stats.diffuse_rays.max(1) as f64;
-            stats.back_face_fraction = back as f64 / stats.diffuse_rays.max(1) as f64;
-            stats.gather_entries = gather.len();
+            gather.extend_from_slice(&p.gather);
         }
     }
-    stats.diffuse_seconds = t0.elapsed().as_secs_f64();
+    stats.diffuse_rays = rays;
+    stats.blocked_fraction = blocked as f64 / rays.max(1) as f64;
+    stats.back_face_fraction = back as f64 / rays.max(1) as f64;
+    stats.gather_entries = gather.len();
 
     // T⁰ = ρ g per channel.
     let row = channels * n;
@@ -555,6 +720,9 @@ pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn
             progress.advance((block.len() / row) as u64);
         });
         progress.finish_stage();
+        if progress.cancelled() {
+            return Err(TransferError::interrupted());
+        }
         for (t, x) in total.iter_mut().zip(&next) {
             *t += x;
         }
@@ -567,112 +735,155 @@ pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn
     if o.keep_bounces {
         kept.push(bounce);
     }
-    drop(gather);
+    Ok((total, kept))
+}
 
-    // ---- Glossy matrices. ----
-    let gc = if o.glossy { if interreflect { channels } else { 1 } } else { 0 };
-    let mut glossy = Vec::new();
-    if o.glossy {
-        let tg = Instant::now();
-        progress.stage("glossy rays", (nv * ng) as u64, "rays");
-        let nn = n * n;
-        let tri_normals = &tri_normals;
-        let total_ref = &total;
-        let chunks: Vec<(Vec<f32>, u64)> = (0..nv.div_ceil(CHUNK))
-            .into_par_iter()
-            .map_init(
-                || (Scratch::new(n), vec![0.0f64; nn], vec![0.0f64; gc * nn], vec![0.0f32; row], vec![0.0f32; nn]),
-                |(s, m, mir, th, m32), ci| {
-                    let (v0, v1) = (ci * CHUNK, ((ci + 1) * CHUNK).min(nv));
-                    let mut out = vec![0.0f32; (v1 - v0) * gc * nn];
-                    let mut rays = 0u64;
-                    for v in v0..v1 {
-                        glossy_set(v, o, ng, &mut s.dirs, &mut s.w);
-                        make_rays(mesh.positions[v], mesh.normals[v], &s.dirs, eps, &mut s.rays);
-                        let k = s.rays.len();
-                        rays += k as u64;
-                        m.iter_mut().for_each(|x| *x = 0.0);
-                        mir.iter_mut().for_each(|x| *x = 0.0);
-                        s.trace(tracer, interreflect);
-                        for j in 0..k {
-                            let d = s.dirs[j];
-                            let hit = if interreflect { s.hits[j] } else { None };
-                            let blocked = if interreflect { hit.is_some() } else { s.occ[j] };
-                            if !blocked {
-                                s.vis.push(d);
-                                s.visw.push(s.w[j]);
-                            } else if let Some(h) = hit {
-                                let t = h.triangle as usize;
-                                if dot3(tri_normals[t], d) < 0.0 {
-                                    // Blocked by a front face: the hit's diffuse exit radiance.
-                                    eval_basis(o.lmax, d, &mut s.y).expect("lmax checked");
-                                    let wk = s.w[j] as f64;
-                                    let tri = mesh.triangles[t];
-                                    let bw = [1.0 - h.u - h.v, h.u, h.v];
-                                    th.iter_mut().for_each(|x| *x = 0.0);
-                                    for (corner, &bc) in tri.iter().zip(&bw) {
-                                        let src = &total_ref[*corner as usize * row..(*corner as usize + 1) * row];
-                                        for (x, sv) in th.iter_mut().zip(src) {
-                                            *x += bc * sv;
-                                        }
-                                    }
-                                    for c in 0..gc {
-                                        let thc = &th[c * n..(c + 1) * n];
-                                        for a in 0..n {
-                                            let ya = wk * s.y[a] as f64;
-                                            let rowm = &mut mir[c * nn + a * n..c * nn + (a + 1) * n];
-                                            for (r, tv) in rowm.iter_mut().zip(thc) {
-                                                *r += ya * *tv as f64;
-                                            }
-                                        }
+/// The glossy pass over the vertices `range`: `glossy_channels × (lmax+1)⁴` floats per vertex
+/// (see the module docs). `total_diffuse` is the whole mesh's total diffuse transfer from
+/// [`combine_diffuse`] (used only when interreflecting, where blocked directions gather it).
+/// Returns the matrices and the rays traced.
+pub fn bake_glossy_range(
+    mesh: &Mesh,
+    tracer: &dyn RayTracer,
+    o: &BakeOptions,
+    total_diffuse: &[f32],
+    range: Range<usize>,
+    progress: &dyn Progress,
+) -> Result<(Vec<f32>, u64), TransferError> {
+    let (channels, ng, _) = check(mesh, o)?;
+    let nv = mesh.positions.len();
+    check_range(nv, &range)?;
+    if !o.glossy {
+        return Err(TransferError::new("the options do not ask for glossy matrices"));
+    }
+    let n = (o.lmax + 1) * (o.lmax + 1);
+    let row = channels * n;
+    let interreflect = o.mode == Mode::Interreflected;
+    if interreflect && total_diffuse.len() != nv * row {
+        return Err(TransferError::new(format!(
+            "the total diffuse transfer has {} floats, the mesh needs {} ({nv} vertices × {channels} channels × {n})",
+            total_diffuse.len(),
+            nv * row
+        )));
+    }
+    let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
+    let gc = if interreflect { channels } else { 1 };
+    let tri_normals: Vec<[f32; 3]> = if interreflect { (0..mesh.triangles.len()).map(|t| mesh.geometric_normal(t)).collect() } else { Vec::new() };
+    let (r0, r1) = (range.start, range.end);
+    progress.stage("glossy rays", ((r1 - r0) * ng) as u64, "rays");
+    let nn = n * n;
+    let tri_normals = &tri_normals;
+    let chunks: Vec<(Vec<f32>, u64)> = (0..(r1 - r0).div_ceil(CHUNK))
+        .into_par_iter()
+        .map_init(
+            || (Scratch::new(n), vec![0.0f64; nn], vec![0.0f64; gc * nn], vec![0.0f32; row], vec![0.0f32; nn]),
+            |(s, m, mir, th, m32), ci| {
+                let (v0, v1) = (r0 + ci * CHUNK, (r0 + (ci + 1) * CHUNK).min(r1));
+                let mut out = vec![0.0f32; (v1 - v0) * gc * nn];
+                let mut rays = 0u64;
+                if progress.cancelled() {
+                    return (out, rays);
+                }
+                for v in v0..v1 {
+                    glossy_set(v, o, ng, &mut s.dirs, &mut s.w);
+                    make_rays(mesh.positions[v], mesh.normals[v], &s.dirs, eps, &mut s.rays);
+                    let k = s.rays.len();
+                    rays += k as u64;
+                    m.iter_mut().for_each(|x| *x = 0.0);
+                    mir.iter_mut().for_each(|x| *x = 0.0);
+                    s.trace(tracer, interreflect);
+                    for j in 0..k {
+                        let d = s.dirs[j];
+                        let hit = if interreflect { s.hits[j] } else { None };
+                        let blocked = if interreflect { hit.is_some() } else { s.occ[j] };
+                        if !blocked {
+                            s.vis.push(d);
+                            s.visw.push(s.w[j]);
+                        } else if let Some(h) = hit {
+                            let t = h.triangle as usize;
+                            if dot3(tri_normals[t], d) < 0.0 {
+                                // Blocked by a front face: the hit's diffuse exit radiance.
+                                eval_basis(o.lmax, d, &mut s.y).expect("lmax checked");
+                                let wk = s.w[j] as f64;
+                                let tri = mesh.triangles[t];
+                                let bw = [1.0 - h.u - h.v, h.u, h.v];
+                                th.iter_mut().for_each(|x| *x = 0.0);
+                                for (corner, &bc) in tri.iter().zip(&bw) {
+                                    let src = &total_diffuse[*corner as usize * row..(*corner as usize + 1) * row];
+                                    for (x, sv) in th.iter_mut().zip(src) {
+                                        *x += bc * sv;
                                     }
                                 }
-                            }
-                        }
-                        // Σ w y yᵀ over the unblocked directions (upper triangle): the basis of all
-                        // of them at once, rank-1 updates in f32 blocks of 64 added into f64.
-                        let kv = s.vis.len();
-                        s.ybatch.resize(kv * n, 0.0);
-                        eval_basis_batch_serial(o.lmax, &s.vis, &mut s.ybatch).expect("lmax checked");
-                        for (rows, ws) in s.ybatch.chunks(64 * n).zip(s.visw.chunks(64)) {
-                            m32.iter_mut().for_each(|x| *x = 0.0);
-                            for (y, &wk) in rows.chunks_exact(n).zip(ws) {
-                                for a in 0..n {
-                                    let ya = wk * y[a];
-                                    let rowm = &mut m32[a * n + a..(a + 1) * n];
-                                    for (r, yb) in rowm.iter_mut().zip(&y[a..]) {
-                                        *r += ya * yb;
+                                for c in 0..gc {
+                                    let thc = &th[c * n..(c + 1) * n];
+                                    for a in 0..n {
+                                        let ya = wk * s.y[a] as f64;
+                                        let rowm = &mut mir[c * nn + a * n..c * nn + (a + 1) * n];
+                                        for (r, tv) in rowm.iter_mut().zip(thc) {
+                                            *r += ya * *tv as f64;
+                                        }
                                     }
-                                }
-                            }
-                            for (x, y) in m.iter_mut().zip(m32.iter()) {
-                                *x += *y as f64;
-                            }
-                        }
-                        for c in 0..gc {
-                            let dst = &mut out[((v - v0) * gc + c) * nn..((v - v0) * gc + c + 1) * nn];
-                            for a in 0..n {
-                                for b in 0..n {
-                                    let sym = if b >= a { m[a * n + b] } else { m[b * n + a] };
-                                    dst[a * n + b] = (sym + mir[c * nn + a * n + b]) as f32;
                                 }
                             }
                         }
                     }
-                    progress.advance(rays);
-                    (out, rays)
-                },
-            )
-            .collect();
-        progress.finish_stage();
-        glossy.reserve(nv * gc * nn);
-        for (c, r) in chunks {
-            glossy.extend_from_slice(&c);
-            stats.glossy_rays += r;
-        }
-        stats.glossy_seconds = tg.elapsed().as_secs_f64();
+                    // Σ w y yᵀ over the unblocked directions (upper triangle): the basis of all
+                    // of them at once, rank-1 updates in f32 blocks of 64 added into f64.
+                    let kv = s.vis.len();
+                    s.ybatch.resize(kv * n, 0.0);
+                    eval_basis_batch_serial(o.lmax, &s.vis, &mut s.ybatch).expect("lmax checked");
+                    for (rows, ws) in s.ybatch.chunks(64 * n).zip(s.visw.chunks(64)) {
+                        m32.iter_mut().for_each(|x| *x = 0.0);
+                        for (y, &wk) in rows.chunks_exact(n).zip(ws) {
+                            for a in 0..n {
+                                let ya = wk * y[a];
+                                let rowm = &mut m32[a * n + a..(a + 1) * n];
+                                for (r, yb) in rowm.iter_mut().zip(&y[a..]) {
+                                    *r += ya * yb;
+                                }
+                            }
+                        }
+                        for (x, y) in m.iter_mut().zip(m32.iter()) {
+                            *x += *y as f64;
+                        }
+                    }
+                    for c in 0..gc {
+                        let dst = &mut out[((v - v0) * gc + c) * nn..((v - v0) * gc + c + 1) * nn];
+                        for a in 0..n {
+                            for b in 0..n {
+                                let sym = if b >= a { m[a * n + b] } else { m[b * n + a] };
+                                dst[a * n + b] = (sym + mir[c * nn + a * n + b]) as f32;
+                            }
+                        }
+                    }
+                }
+                progress.advance(rays);
+                (out, rays)
+            },
+        )
+        .collect();
+    progress.finish_stage();
+    if progress.cancelled() {
+        return Err(TransferError::interrupted());
     }
+    let mut glossy = Vec::with_capacity((r1 - r0) * gc * nn);
+    let mut rays = 0;
+    for (c, r) in chunks {
+        glossy.extend_from_slice(&c);
+        rays += r;
+    }
+    Ok((glossy, rays))
+}
 
+/// The `.prt` of a bake from its combined diffuse transfer and (with `o.glossy`) all vertices'
+/// glossy matrices in vertex order.
+pub fn assemble_prt(mesh: &Mesh, o: &BakeOptions, total_diffuse: Vec<f32>, glossy: Vec<f32>) -> Result<PrtFile, TransferError> {
+    let (channels, ng, ns) = check(mesh, o)?;
+    let nv = mesh.positions.len();
+    let interreflect = o.mode == Mode::Interreflected;
+    let gc = if o.glossy { if interreflect { channels } else { 1 } } else { 0 };
+    let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
+    let albedo = AlbedoOf::new(mesh, o);
     let mut flags = 0;
     if matches!(o.albedo, Albedo::Mesh) {
         flags |= FLAG_MESH_ALBEDO;
@@ -704,8 +915,33 @@ pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn
         albedo: if matches!(o.albedo, Albedo::Mesh) { [0.0; 3] } else { albedo.constant },
     };
     let normals = mesh.normals.iter().flat_map(|n| n.iter().copied()).collect();
-    let prt = PrtFile { header, diffuse: total, normals, glossy };
+    let prt = PrtFile { header, diffuse: total_diffuse, normals, glossy };
     prt.validate()?;
+    Ok(prt)
+}
+
+/// Bake transfer for `mesh` with `tracer` (built over the same mesh's triangles): the diffuse
+/// pass over all vertices, the bounces, the glossy pass, in one process. A split bake (ranges
+/// traced elsewhere, then [`combine_diffuse`], [`bake_glossy_range`], [`assemble_prt`]) gives the
+/// same bytes.
+pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn Progress) -> Result<BakeResult, TransferError> {
+    let t_start = Instant::now();
+    check(mesh, o)?;
+    let nv = mesh.positions.len();
+    let mut stats = BakeStats::default();
+    let t0 = Instant::now();
+    let part = bake_diffuse_range(mesh, tracer, o, 0..nv, progress)?;
+    stats.diffuse_seconds = t0.elapsed().as_secs_f64();
+    let (total, kept) = combine_diffuse(mesh, o, vec![part], progress, &mut stats)?;
+    let mut glossy = Vec::new();
+    if o.glossy {
+        let tg = Instant::now();
+        let (m, rays) = bake_glossy_range(mesh, tracer, o, &total, 0..nv, progress)?;
+        glossy = m;
+        stats.glossy_rays = rays;
+        stats.glossy_seconds = tg.elapsed().as_secs_f64();
+    }
+    let prt = assemble_prt(mesh, o, total, glossy)?;
     stats.total_seconds = t_start.elapsed().as_secs_f64();
     Ok(BakeResult { prt, stats, bounce_transfer: kept })
 }

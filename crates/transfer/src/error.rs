@@ -16,6 +16,14 @@ impl TransferError {
     pub fn in_file(file: &Path, message: impl Into<String>) -> Self {
         TransferError { file: Some(file.to_path_buf()), message: message.into() }
     }
+    /// The error a bake returns when its [`crate::progress::Progress`] reports a cancellation.
+    pub fn interrupted() -> Self {
+        TransferError::new("interrupted")
+    }
+    /// Whether this is [`TransferError::interrupted`].
+    pub fn is_interrupted(&self) -> bool {
+        self.file.is_none() && self.message == "interrupted"
+    }
     /// Attach a file name to an error that has none yet.
     pub fn with_file(mut self, file: &Path) -> Self {
         if self.file.is_none() {

@@ -26,7 +26,7 @@ pub mod progress;
 pub mod relight;
 pub mod sampling;
 
-pub use bake::{bake, trace_throughput, Albedo, BakeOptions, BakeResult, BakeStats, Sampler};
+pub use bake::{assemble_prt, bake, bake_diffuse_range, bake_glossy_range, combine_diffuse, trace_throughput, Albedo, BakeOptions, BakeResult, BakeStats, DiffusePart, Sampler};
 pub use error::TransferError;
 pub use format::{mesh_hash, Mode, PrtFile, PrtHeader};
 pub use relight::{DiffuseRelighter, GlossyRelighter, Lighting};

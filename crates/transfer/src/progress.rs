@@ -13,6 +13,11 @@ pub trait Progress: Sync {
     fn advance(&self, n: u64);
     /// The current stage is over.
     fn finish_stage(&self);
+    /// Whether the caller asked to stop (Ctrl-C in Python, say). The baker polls it between
+    /// chunks of vertices and then returns [`crate::TransferError::interrupted`].
+    fn cancelled(&self) -> bool {
+        false
+    }
 }
 
 /// Reports nothing.
