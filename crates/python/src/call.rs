@@ -79,14 +79,6 @@ pub fn pool(threads: usize) -> PyResult<Arc<rayon::ThreadPool>> {
     Ok(p)
 }
 
-/// Run `f` inside the pool for `threads` (the global pool when None).
-pub fn in_pool<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> PyResult<T> {
-    match threads {
-        Some(n) => Ok(pool(n)?.install(f)),
-        None => Ok(f()),
-    }
-}
-
 /// A short call: `f` with the GIL released, in the chosen pool, panics caught.
 pub fn run_short<T: Send>(py: Python<'_>, threads: Option<usize>, f: impl FnOnce() -> Result<T> + Send) -> PyResult<T> {
     let pool = threads.map(pool).transpose()?;

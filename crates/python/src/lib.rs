@@ -12,11 +12,15 @@
 //!   ([`call::run_long`]).
 //! * Errors are Python exceptions carrying the CLI's messages ([`errors`]); a Rust panic is caught
 //!   and raised as `RuntimeError`, never unwinding into the interpreter.
+// `multiple-pymethods` (inventory) expands a cfg on target_os values this toolchain does not list.
+#![allow(unexpected_cfgs)]
 use pyo3::prelude::*;
 
 mod arrays;
 mod call;
 mod errors;
+mod mesh;
+mod prt;
 mod sh;
 
 #[pymodule]
@@ -27,5 +31,7 @@ fn _shlight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("backends", shlight_geometry::Backend::available().iter().map(|b| b.name()).collect::<Vec<_>>())?;
     call::register(m)?;
     sh::register(m)?;
+    mesh::register(m)?;
+    prt::register(m)?;
     Ok(())
 }

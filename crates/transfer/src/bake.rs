@@ -146,7 +146,7 @@ pub struct BakeResult {
 }
 
 /// Check the options against the mesh, returning (channels, glossy samples, diffuse samples).
-fn check(mesh: &Mesh, o: &BakeOptions) -> Result<(usize, usize, usize), TransferError> {
+pub fn check_options(mesh: &Mesh, o: &BakeOptions) -> Result<(usize, usize, usize), TransferError> {
     if o.lmax > MAX_LMAX {
         return Err(TransferError::new(format!("lmax {} is out of range for PRT (0..={MAX_LMAX})", o.lmax)));
     }
@@ -491,7 +491,7 @@ pub fn bake_diffuse_range(
     range: Range<usize>,
     progress: &dyn Progress,
 ) -> Result<DiffusePart, TransferError> {
-    let (_, _, ns) = check(mesh, o)?;
+    let (_, _, ns) = check_options(mesh, o)?;
     check_range(mesh.positions.len(), &range)?;
     let n = (o.lmax + 1) * (o.lmax + 1);
     let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
@@ -625,7 +625,7 @@ pub fn combine_diffuse(
     progress: &dyn Progress,
     stats: &mut BakeStats,
 ) -> Result<(Vec<f32>, Vec<Vec<f32>>), TransferError> {
-    let (channels, _, _) = check(mesh, o)?;
+    let (channels, _, _) = check_options(mesh, o)?;
     let nv = mesh.positions.len();
     let n = (o.lmax + 1) * (o.lmax + 1);
     let interreflect = o.mode == Mode::Interreflected;
@@ -750,7 +750,7 @@ pub fn bake_glossy_range(
     range: Range<usize>,
     progress: &dyn Progress,
 ) -> Result<(Vec<f32>, u64), TransferError> {
-    let (channels, ng, _) = check(mesh, o)?;
+    let (channels, ng, _) = check_options(mesh, o)?;
     let nv = mesh.positions.len();
     check_range(nv, &range)?;
     if !o.glossy {
@@ -878,7 +878,7 @@ pub fn bake_glossy_range(
 /// The `.prt` of a bake from its combined diffuse transfer and (with `o.glossy`) all vertices'
 /// glossy matrices in vertex order.
 pub fn assemble_prt(mesh: &Mesh, o: &BakeOptions, total_diffuse: Vec<f32>, glossy: Vec<f32>) -> Result<PrtFile, TransferError> {
-    let (channels, ng, ns) = check(mesh, o)?;
+    let (channels, ng, ns) = check_options(mesh, o)?;
     let nv = mesh.positions.len();
     let interreflect = o.mode == Mode::Interreflected;
     let gc = if o.glossy { if interreflect { channels } else { 1 } } else { 0 };
@@ -926,7 +926,7 @@ pub fn assemble_prt(mesh: &Mesh, o: &BakeOptions, total_diffuse: Vec<f32>, gloss
 /// same bytes.
 pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn Progress) -> Result<BakeResult, TransferError> {
     let t_start = Instant::now();
-    check(mesh, o)?;
+    check_options(mesh, o)?;
     let nv = mesh.positions.len();
     let mut stats = BakeStats::default();
     let t0 = Instant::now();
@@ -951,7 +951,7 @@ pub fn bake(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, progress: &dyn
 /// shadowed, `closest_hit` for interreflected), with no SH work. Every `stride`-th vertex only.
 /// Returns (rays, seconds).
 pub fn trace_throughput(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, stride: usize) -> Result<(u64, f64), TransferError> {
-    let (_, _, ns) = check(mesh, o)?;
+    let (_, _, ns) = check_options(mesh, o)?;
     let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
     let interreflect = o.mode == Mode::Interreflected;
     let stride = stride.max(1);
