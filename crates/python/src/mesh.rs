@@ -38,6 +38,14 @@ impl Mesh {
         self.source.as_ref().map(|p| p.display().to_string()).unwrap_or_else(|| "mesh".into())
     }
 
+    /// Put a ready tracer for `backend` in the cache (e.g. one decoded from shipped bytes).
+    #[allow(dead_code)]
+    pub fn insert_tracer(&self, backend: Backend, t: Arc<dyn RayTracer>) {
+        if let Ok(mut m) = self.tracers.lock() {
+            m.insert(backend, t);
+        }
+    }
+
     /// The ray tracer for `backend`, built on first use (call without the GIL: building takes time).
     pub fn tracer(&self, backend: Backend) -> Result<Arc<dyn RayTracer>> {
         if let Some(t) = self.tracers.lock().ok().and_then(|m| m.get(&backend).cloned()) {
