@@ -19,8 +19,12 @@ use pyo3::prelude::*;
 mod arrays;
 mod call;
 mod errors;
+mod glossy;
+mod maps;
 mod mesh;
 mod prt;
+mod relight;
+mod render;
 mod sh;
 
 #[pymodule]
@@ -33,5 +37,9 @@ fn _shlight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     sh::register(m)?;
     mesh::register(m)?;
     prt::register(m)?;
+    maps::register(m)?;
+    relight::register(m)?;
+    glossy::register(m)?;
+    render::register(m)?;
     Ok(())
 }
