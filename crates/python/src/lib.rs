@@ -19,6 +19,7 @@ use pyo3::prelude::*;
 mod arrays;
 mod call;
 mod errors;
+mod export;
 mod glossy;
 mod maps;
 mod mesh;
@@ -41,5 +42,6 @@ fn _shlight(m: &Bound<'_, PyModule>) -> PyResult<()> {
     relight::register(m)?;
     glossy::register(m)?;
     render::register(m)?;
+    export::register(m)?;
     Ok(())
 }
