@@ -150,6 +150,26 @@ mod tests {
     }
 
     #[test]
+    fn every_value_reads_back_bit_for_bit() {
+        // Shortest round-trip printing plus serde_json's exact (float_roundtrip) parsing: values
+        // whose default, fast parse is off by one ulp (seen with real projections) come back exact.
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let vals: Vec<f64> = (0..3 * 81 - 5)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+            })
+            .chain([1.396474540887599, 2.529827825101772, -0.16249673963504124, 1e-300, 5e-324])
+            .take(3 * 81)
+            .collect();
+        let f = CoeffsFile::new(ShCoeffs::from_vec(8, 3, vals.clone()).unwrap(), "radiance");
+        let back = CoeffsFile::from_json_str(&f.to_json_string()).unwrap();
+        assert!(back.coeffs.as_slice().iter().zip(&vals).all(|(a, b)| a.to_bits() == b.to_bits()));
+    }
+
+    #[test]
     fn rejects_bad_files() {
         let bad = [
             ("[]", "object"),
