@@ -612,6 +612,89 @@ pub fn eval_basis_batch_serial<T: HasTable>(lmax: usize, dirs: &[[T; 3]], out: &
     Ok(())
 }
 
+/// The tolerance of [`eval_basis_batch_checked`] on the length of a direction: it accepts `d`
+/// when `| |d|² − 1 | ≤ UNIT_TOLERANCE` (|d| within about ±5e-4 of 1), computed in the
+/// directions' own precision. Loose enough for directions normalized in f32 (or stored in f32
+/// after normalizing in f64), tight enough to catch unnormalized input: the basis scales as
+/// `|d|^l` off the sphere, so 1e-3 in |d|² is at most ~l/2000 relative error in band l.
+pub const UNIT_TOLERANCE: f64 = 1e-3;
+
+/// The index of the first direction of `dirs` that is not finite or not unit length within
+/// [`UNIT_TOLERANCE`], if any. The scan is a branch-free reduction (NaN fails both comparisons,
+/// an infinite or overflowing component makes `|d|²` infinite), so the common all-good case
+/// costs a few flops per direction; only a failing block is searched again for the position.
+fn first_bad_direction<T: Real>(dirs: &[[T; 3]]) -> Option<usize> {
+    let tol = T::from_f64(UNIT_TOLERANCE);
+    let ok = |d: &[T; 3]| {
+        let e = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - T::ONE;
+        e <= tol && e >= -tol
+    };
+    if dirs.iter().fold(true, |all, d| all & ok(d)) {
+        return None;
+    }
+    dirs.iter().position(|d| !ok(d))
+}
+
+/// The error [`eval_basis_batch_checked`] returns for direction `row`.
+fn bad_direction<T: Real>(row: usize, d: [T; 3]) -> ShError {
+    let [x, y, z] = d.map(Real::to_f64);
+    if !(x.is_finite() && y.is_finite() && z.is_finite()) {
+        return ShError::InvalidArgument(format!("row {row} of the directions, ({x}, {y}, {z}), is not finite"));
+    }
+    let n2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    ShError::InvalidArgument(format!(
+        "row {row} of the directions, ({x}, {y}, {z}), is not a unit vector: |d|² = {}, but | |d|² − 1 | may be at most \
+         {UNIT_TOLERANCE} (normalize the directions first)",
+        n2.to_f64()
+    ))
+}
+
+/// [`eval_basis_batch`] that also checks every direction: finite and unit length within
+/// [`UNIT_TOLERANCE`]. The check is fused into the evaluation: each block of directions (the
+/// blocks the parallel split uses, 1024 directions, 12–24 KB) is scanned right before it is
+/// evaluated, while it is in cache, so it adds no pass over memory. The results are the same
+/// bits as [`eval_basis_batch`], with the same choice of stores ([`stream_min_bytes`]).
+///
+/// On a bad direction it returns [`ShError::InvalidArgument`] naming the **first** bad row (the
+/// lowest index, whatever the thread count) and its value; `out` is then partly written (blocks
+/// after the bad one are skipped) and should be discarded.
+pub fn eval_basis_batch_checked<T: HasTable>(lmax: usize, dirs: &[[T; 3]], out: &mut [T]) -> Result<(), ShError> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let n = check_batch(lmax, dirs, out)?;
+    let stream = std::mem::size_of_val(out) >= stream_min_bytes();
+    let bad = if dirs.len() < PARALLEL_MIN_DIRS {
+        let mut bad = None;
+        for (k, (o, d)) in out.chunks_mut(CHUNK * n).zip(dirs.chunks(CHUNK)).enumerate() {
+            if let Some(i) = first_bad_direction(d) {
+                bad = Some(k * CHUNK + i);
+                break;
+            }
+            T::eval_rows(lmax, d, o, stream);
+        }
+        bad
+    } else {
+        // The lowest bad row seen so far; blocks that start after it are skipped (they cannot
+        // hold a lower one), blocks before it still run, so the minimum is the first bad row.
+        let first = AtomicUsize::new(usize::MAX);
+        out.par_chunks_mut(CHUNK * n).zip(dirs.par_chunks(CHUNK)).enumerate().for_each(|(k, (o, d))| {
+            if k * CHUNK > first.load(Ordering::Relaxed) {
+                return;
+            }
+            match first_bad_direction(d) {
+                Some(i) => {
+                    first.fetch_min(k * CHUNK + i, Ordering::Relaxed);
+                }
+                None => T::eval_rows(lmax, d, o, stream),
+            }
+        });
+        Some(first.into_inner()).filter(|&i| i != usize::MAX)
+    };
+    match bad {
+        Some(i) => Err(bad_direction(i, dirs[i])),
+        None => Ok(()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -692,5 +775,59 @@ mod tests {
         assert!(normalize_dir([f64::NAN, 0.0, 1.0]).is_err());
         assert!(normalize_dir([f64::INFINITY, 0.0, 1.0]).is_err());
         assert_eq!(normalize_dir([0.0, 2.0, 0.0]).unwrap(), [0.0, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn checked_batch_equals_unchecked_and_names_the_first_bad_row() {
+        let d = dirs();
+        for lmax in [0usize, 2, 6, 9] {
+            let n = num_coeffs(lmax);
+            for len in [5usize, PARALLEL_MIN_DIRS + 1500] {
+                let many: Vec<[f64; 3]> = d.iter().cycle().take(len).copied().collect();
+                let (mut a, mut b) = (vec![0.0; len * n], vec![0.0; len * n]);
+                eval_basis_batch(lmax, &many, &mut a).unwrap();
+                eval_basis_batch_checked(lmax, &many, &mut b).unwrap();
+                assert_eq!(a, b);
+                let f: Vec<[f32; 3]> = many.iter().map(|v| v.map(|x| x as f32)).collect();
+                let (mut af, mut bf) = (vec![0.0f32; len * n], vec![0.0f32; len * n]);
+                eval_basis_batch(lmax, &f, &mut af).unwrap();
+                eval_basis_batch_checked(lmax, &f, &mut bf).unwrap();
+                assert_eq!(af, bf);
+            }
+        }
+        // Bad rows: the lowest one is reported, serial and parallel, in blocks before and after.
+        let len = PARALLEL_MIN_DIRS * 3;
+        let base: Vec<[f64; 3]> = d.iter().cycle().take(len).copied().collect();
+        let cases: [(usize, [f64; 3], &str); 5] = [
+            (3, [f64::NAN, 0.0, 1.0], "not finite"),
+            (2500, [0.0, f64::INFINITY, 0.0], "not finite"),
+            (9000, [0.0, 0.0, 1.0011], "not a unit vector"),
+            (len - 1, [0.0, 0.0, 0.0], "not a unit vector"),
+            (1025, [1e200, 0.0, 0.0], "not a unit vector"),
+        ];
+        for (row, v, what) in cases {
+            for cut in [len, PARALLEL_MIN_DIRS - 1] {
+                if row >= cut {
+                    continue;
+                }
+                let mut many = base[..cut].to_vec();
+                many[row] = v;
+                if row + 7000 < cut {
+                    many[row + 7000] = [f64::NAN; 3]; // a later bad row is not the one named
+                }
+                let mut out = vec![0.0; cut * 4];
+                let e = eval_basis_batch_checked(1, &many, &mut out).unwrap_err().to_string();
+                assert!(e.starts_with(&format!("row {row} of the directions")) && e.contains(what), "{e}");
+                let mf: Vec<[f32; 3]> = many.iter().map(|v| v.map(|x| x as f32)).collect();
+                let mut of = vec![0.0f32; cut * 4];
+                let e = eval_basis_batch_checked(1, &mf, &mut of).unwrap_err().to_string();
+                assert!(e.starts_with(&format!("row {row} of the directions")), "{e}");
+            }
+        }
+        // Within the tolerance: accepted (f32 rounding of a normalized vector, and 1 ± 9e-4).
+        let ok = [[0.0f32, 0.0, 1.0], [0.6, 0.8, 0.0], [0.0, (1.0009f32).sqrt(), 0.0], [(0.9991f32).sqrt(), 0.0, 0.0]];
+        let mut out = vec![0.0f32; 4 * 9];
+        eval_basis_batch_checked(2, &ok, &mut out).unwrap();
+        assert!(eval_basis_batch_checked(2, &ok, &mut out[1..]).is_err());
     }
 }

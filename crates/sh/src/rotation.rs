@@ -517,6 +517,63 @@ pub fn zonal_rotate(g: &[f64], channels: usize, axis: [f64; 3]) -> Result<ShCoef
     Ok(out)
 }
 
+/// Parse a rotation spec, the grammar of the CLI's `--rotate` (and of `shlight rotate`'s flags):
+/// `axis-angle:ax,ay,az,DEG` (right-hand rule about the axis, normalized here),
+/// `euler-zyz:A,B,C` (degrees, `R = Rz(A)·Ry(B)·Rz(C)`), `quaternion:w,x,y,z` (normalized here)
+/// or `matrix:m00,m01,…,m22` (row-major, acting on column vectors, checked by
+/// [`check_rotation`]); the short kinds `axis:`, `zyz:` and `quat:` are accepted too. Numbers
+/// are comma-separated and must be finite. The result turns the environment: a light at
+/// direction d moves to `R d`.
+///
+/// Errors are [`ShError::InvalidArgument`] with the messages the CLI prints (they name the spec).
+pub fn parse_spec(spec: &str) -> Result<Mat3, ShError> {
+    let bad = |msg: String| ShError::InvalidArgument(msg);
+    let (kind, values) = spec.split_once(':').ok_or_else(|| {
+        bad(format!("rotation '{spec}': expected KIND:VALUES with KIND axis-angle, euler-zyz, quaternion or matrix"))
+    })?;
+    let what = format!("rotation '{spec}'");
+    let numbers = |count: usize| -> Result<Vec<f64>, ShError> {
+        let v = values
+            .split(',')
+            .map(|t| {
+                let t = t.trim();
+                let v: f64 = t.parse().map_err(|_| bad(format!("{what}: '{t}' is not a number (in '{values}')")))?;
+                if !v.is_finite() {
+                    return Err(bad(format!("{what}: '{t}' is not finite")));
+                }
+                Ok(v)
+            })
+            .collect::<Result<Vec<f64>, ShError>>()?;
+        if v.len() != count {
+            return Err(bad(format!("{what} needs {count} comma-separated numbers, got {} in '{values}'", v.len())));
+        }
+        Ok(v)
+    };
+    match kind {
+        "axis-angle" | "axis" => {
+            let v = numbers(4)?;
+            matrix_from_axis_angle([v[0], v[1], v[2]], v[3].to_radians())
+        }
+        "euler-zyz" | "zyz" => {
+            let v = numbers(3)?;
+            Ok(matrix_from_euler_zyz(v[0].to_radians(), v[1].to_radians(), v[2].to_radians()))
+        }
+        "quaternion" | "quat" => {
+            let v = numbers(4)?;
+            matrix_from_quaternion([v[0], v[1], v[2], v[3]])
+        }
+        "matrix" => {
+            let v = numbers(9)?;
+            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
+            check_rotation(&m).map_err(|e| bad(format!("{what}: {e}")))?;
+            Ok(m)
+        }
+        other => Err(bad(format!(
+            "rotation '{spec}': unknown kind '{other}' (use axis-angle, euler-zyz, quaternion or matrix)"
+        ))),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -878,5 +935,29 @@ mod tests {
         let g = random_coeffs(40, 1, &mut Rng::new(2));
         let rz = ShRotation::from_matrix(40, &matrix_from_axis_angle([0.0, 0.0, 1.0], 2.5).unwrap()).unwrap();
         assert!(max_diff(rotate_z(&g, 2.5).as_slice(), rz.apply(&g).unwrap().as_slice()) < 1e-10);
+    }
+
+    #[test]
+    fn parse_spec_forms_and_errors() {
+        let close = |a: &Mat3, b: &Mat3| a.iter().flatten().zip(b.iter().flatten()).all(|(x, y)| (x - y).abs() < 1e-15);
+        let m = parse_spec("axis-angle:0,1,0,90").unwrap();
+        assert_eq!(m, matrix_from_axis_angle([0.0, 1.0, 0.0], 90f64.to_radians()).unwrap());
+        assert_eq!(parse_spec("axis: 0, 2, 0 , 90").unwrap(), m);
+        assert_eq!(parse_spec("euler-zyz:30,45,10").unwrap(), matrix_from_euler_zyz(30f64.to_radians(), 45f64.to_radians(), 10f64.to_radians()));
+        assert_eq!(parse_spec("zyz:30,45,10").unwrap(), parse_spec("euler-zyz:30,45,10").unwrap());
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert!(close(&parse_spec(&format!("quaternion:{h},0,{h},0")).unwrap(), &m));
+        assert_eq!(parse_spec("quat:2,0,0,0").unwrap(), [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        assert_eq!(parse_spec("matrix:-1,0,0,0,1,0,0,0,-1").unwrap(), [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
+        let err = |s: &str| parse_spec(s).unwrap_err().to_string();
+        assert_eq!(err("0,1,0,90"), "rotation '0,1,0,90': expected KIND:VALUES with KIND axis-angle, euler-zyz, quaternion or matrix");
+        assert_eq!(err("spin:1,2"), "rotation 'spin:1,2': unknown kind 'spin' (use axis-angle, euler-zyz, quaternion or matrix)");
+        assert_eq!(err("axis-angle:0,1,0"), "rotation 'axis-angle:0,1,0' needs 4 comma-separated numbers, got 3 in '0,1,0'");
+        assert_eq!(err("zyz:1,a,2"), "rotation 'zyz:1,a,2': 'a' is not a number (in '1,a,2')");
+        assert_eq!(err("zyz:1,inf,2"), "rotation 'zyz:1,inf,2': 'inf' is not finite");
+        assert!(err("axis:0,0,0,10").contains("cannot be normalized"));
+        assert!(err("quat:0,0,0,0").contains("finite and non-zero"));
+        assert!(err("matrix:1,0,0,0,1,0,0,0,-1").starts_with("rotation 'matrix:1,0,0,0,1,0,0,0,-1': the matrix is a reflection"));
+        assert!(err("matrix:2,0,0,0,1,0,0,0,1").contains("not orthonormal"));
     }
 }
