@@ -12,6 +12,19 @@ pub const DEFAULT_SUPERSAMPLE: usize = 4;
 
 /// Resample `src` into `layout` at image size `w×h` (one face's for faces).
 pub fn resample(src: &EnvMap, layout: Layout, w: usize, h: usize, supersample: usize) -> Result<EnvMap, MapError> {
+    resample_with_progress(src, layout, w, h, supersample, None)
+}
+
+/// [`resample`], calling `progress` (from any thread) with the number of output rows just
+/// finished; the total is the number of rows of all output images (`h`, or `6 h` for faces).
+pub fn resample_with_progress(
+    src: &EnvMap,
+    layout: Layout,
+    w: usize,
+    h: usize,
+    supersample: usize,
+    progress: Option<&(dyn Fn(usize) + Sync)>,
+) -> Result<EnvMap, MapError> {
     if supersample == 0 || supersample > 64 {
         return Err(MapError::Invalid(format!("supersampling {supersample} is out of range (1..=64)")));
     }
@@ -50,7 +63,32 @@ pub fn resample(src: &EnvMap, layout: Layout, w: usize, h: usize, supersample: u
                     row[3 * x + c] = (acc[c] / wsum) as f32;
                 }
             }
+            if let Some(p) = progress {
+                p(1);
+            }
         });
     }
     Ok(out.with_images(images))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn resample_progress_counts_every_row_and_changes_nothing() {
+        let mut im = Image::new(16, 8).unwrap();
+        for (k, v) in im.data_mut().iter_mut().enumerate() {
+            *v = (k % 7) as f32;
+        }
+        let src = EnvMap::new(Layout::LatLong, im).unwrap();
+        let n = AtomicUsize::new(0);
+        let cb = |k: usize| {
+            n.fetch_add(k, Ordering::Relaxed);
+        };
+        let a = resample_with_progress(&src, Layout::Faces, 4, 4, 2, Some(&cb)).unwrap();
+        assert_eq!(n.load(Ordering::Relaxed), 24);
+        assert_eq!(a, resample(&src, Layout::Faces, 4, 4, 2).unwrap());
+    }
 }

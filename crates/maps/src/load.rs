@@ -2,6 +2,7 @@
 //! or a `{face}` pattern), and the output paths and bytes of a map.
 use crate::io::{self, ImageFormat, WriteOptions};
 use crate::layout::{CubeFace, Layout};
+use crate::sanitize::{sanitize, SanitizeReport};
 use crate::{EnvMap, MapError};
 use std::path::{Path, PathBuf};
 
@@ -88,4 +89,87 @@ pub fn encode_map(map: &EnvMap, path: &Path, opts: &WriteOptions) -> Result<Vec<
         out.push((p, bytes));
     }
     Ok(out)
+}
+
+/// Read a map the way `shlight project`'s input options describe it, and check its texels:
+/// `input` one image file (in `layout`, or detected from the aspect ratio) or a path with
+/// `{face}`, or else `faces` (six files `px,nx,py,ny,pz,nz` or a `{face}` pattern; `layout` must
+/// then be None or faces). NaN/infinite and negative texels are an error naming the file (the
+/// face's file for six faces) unless `fix`, which zeroes them ([`sanitize`]) and reports how many.
+pub fn load_input(input: Option<&Path>, faces: Option<&str>, layout: Option<Layout>, fix: bool) -> Result<(EnvMap, SanitizeReport), MapError> {
+    let (mut map, files) = match (faces, input) {
+        (Some(_), Some(p)) => {
+            return Err(MapError::Invalid(format!("give either an input file ({}) or --faces, not both", p.display())));
+        }
+        (None, None) => return Err(MapError::Invalid("no input map: give a file, or --faces px,nx,py,ny,pz,nz".into())),
+        (Some(spec), None) => {
+            if let Some(l) = layout.filter(|&l| l != Layout::Faces) {
+                return Err(MapError::Invalid(format!("--faces is the faces layout; --layout {l} does not fit it")));
+            }
+            let paths = face_paths(spec)?;
+            (load_faces(&paths)?, paths)
+        }
+        (None, Some(p)) => {
+            let s = p.to_string_lossy();
+            let paths = if s.contains("{face}") { face_paths(&s)? } else { vec![p.to_path_buf()] };
+            (load_map(p, layout)?, paths)
+        }
+    };
+    match sanitize(&mut map, fix) {
+        Ok(rep) => Ok((map, rep)),
+        Err(e) => {
+            let face = match &e {
+                MapError::BadTexels { face, .. } => *face,
+                _ => None,
+            };
+            Err(e.with_file(&files[face.unwrap_or(0).min(files.len() - 1)]))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Image;
+
+    fn write(dir: &Path, name: &str, im: &Image) -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, io::pfm::encode(im)).unwrap();
+        p
+    }
+
+    #[test]
+    fn load_input_names_the_file_of_a_bad_texel() {
+        let dir = std::env::temp_dir().join(format!("shlight-load-input-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut im = Image::new(8, 4).unwrap();
+        im.data_mut().fill(0.5);
+        let good = write(&dir, "good.pfm", &im);
+        let (m, rep) = load_input(Some(&good), None, None, false).unwrap();
+        assert_eq!((m.layout(), rep), (Layout::LatLong, SanitizeReport::default()));
+        im.set(2, 1, [f32::NAN, 0.0, 0.0]);
+        let bad = write(&dir, "bad.pfm", &im);
+        let e = load_input(Some(&bad), None, None, false).unwrap_err().to_string();
+        assert!(e.starts_with(&bad.display().to_string()) && e.contains("NaN or infinite") && e.contains("--sanitize"), "{e}");
+        let (m, rep) = load_input(Some(&bad), None, None, true).unwrap();
+        assert_eq!((rep.non_finite, m.images()[0].get(2, 1)), (1, [0.0; 3]));
+        // Six faces: the bad face's file is named.
+        let mut f = Image::new(4, 4).unwrap();
+        f.data_mut().fill(1.0);
+        for face in CubeFace::ALL {
+            write(&dir, &format!("env_{}.pfm", face.short_name()), &f);
+        }
+        f.set(0, 0, [-1.0, 0.0, 0.0]);
+        let ny = write(&dir, "env_ny.pfm", &f);
+        let pattern = dir.join("env_{face}.pfm").display().to_string();
+        let e = load_input(None, Some(&pattern), None, false).unwrap_err().to_string();
+        assert!(e.starts_with(&ny.display().to_string()) && e.contains("negative") && e.contains("of face ny"), "{e}");
+        assert_eq!(load_input(Some(Path::new(&pattern)), None, None, true).unwrap().1.negative, 1);
+        assert!(load_input(None, Some(&pattern), Some(Layout::LatLong), false).unwrap_err().to_string().contains("does not fit"));
+        assert!(load_input(Some(&good), Some(&pattern), None, false).unwrap_err().to_string().contains("not both"));
+        assert!(load_input(None, None, None, false).unwrap_err().to_string().starts_with("no input map"));
+        let e = load_input(Some(&dir.join("missing.hdr")), None, None, false).unwrap_err();
+        assert!(matches!(e, MapError::Io { .. }), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

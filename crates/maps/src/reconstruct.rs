@@ -40,6 +40,18 @@ fn eval_dirs(c: &ShCoeffs, dirs: &[[f64; 3]], ybuf: &mut Vec<f64>, out: &mut [[f
 /// Render coefficients into a new map of `layout`, image size `w×h` (one face's for faces).
 /// Every texel in the domain gets `f~` at its centre direction; texels outside stay black.
 pub fn render(coeffs: &ShCoeffs, layout: Layout, w: usize, h: usize) -> Result<EnvMap, MapError> {
+    render_with_progress(coeffs, layout, w, h, None)
+}
+
+/// [`render`], calling `progress` (from any thread) with the number of rows just finished; the
+/// total is the number of rows of all output images (`h`, or `6 h` for faces).
+pub fn render_with_progress(
+    coeffs: &ShCoeffs,
+    layout: Layout,
+    w: usize,
+    h: usize,
+    progress: Option<&(dyn Fn(usize) + Sync)>,
+) -> Result<EnvMap, MapError> {
     check_channels(coeffs)?;
     let blank = EnvMap::blank(layout, w, h)?;
     let mut images: Vec<Image> = blank.images().to_vec();
@@ -60,6 +72,9 @@ pub fn render(coeffs: &ShCoeffs, layout: Layout, w: usize, h: usize) -> Result<E
                         row[3 * x..3 * x + 3].copy_from_slice(&[v[0] as f32, v[1] as f32, v[2] as f32]);
                     }
                 }
+            }
+            if let Some(p) = progress {
+                p(1);
             }
         });
     }
@@ -186,4 +201,24 @@ pub fn negative_fraction(coeffs: &ShCoeffs, map: &EnvMap) -> Result<f64, MapErro
         .collect();
     let (neg, tot) = parts.iter().fold((0.0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1));
     Ok(if tot > 0.0 { neg / tot } else { 0.0 })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    #[test]
+    fn render_progress_counts_every_row_and_changes_nothing() {
+        let c = ShCoeffs::from_vec(1, 3, vec![1.0, 2.0, 3.0, 0.1, 0.2, 0.3, -0.1, 0.0, 0.1, 0.3, 0.2, 0.1]).unwrap();
+        for (layout, w, h, rows) in [(Layout::LatLong, 16, 8, 8), (Layout::Faces, 4, 4, 24), (Layout::Angular, 9, 9, 9)] {
+            let n = AtomicUsize::new(0);
+            let cb = |k: usize| {
+                n.fetch_add(k, Ordering::Relaxed);
+            };
+            let a = render_with_progress(&c, layout, w, h, Some(&cb)).unwrap();
+            assert_eq!(n.load(Ordering::Relaxed), rows);
+            assert_eq!(a, render(&c, layout, w, h).unwrap());
+        }
+    }
 }
