@@ -5,7 +5,7 @@ use crate::call::run_short;
 use crate::errors::{write_file_atomic, Error, Result};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyBytes;
+use pyo3::types::{PyBytes, PyDict};
 use shlight_geometry::{Backend, LoadOptions, Mesh as RMesh, MeshFormat, NormalSource, RayTracer};
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -138,8 +138,8 @@ fn from_raw(b: &[u8]) -> Result<Mesh> {
     if nt == 0 || triangles.iter().flatten().any(|&i| i as usize >= nv) {
         return Err(bad("no triangles, or a triangle index out of range"));
     }
-    if positions.iter().chain(&normals).flatten().any(|x| !x.is_finite()) {
-        return Err(bad("a non-finite position or normal"));
+    if positions.iter().chain(&normals).chain(albedo.iter().flatten()).flatten().any(|x| !x.is_finite()) {
+        return Err(bad("a non-finite position, normal or albedo"));
     }
     let inner = RMesh {
         positions,
@@ -258,6 +258,48 @@ impl Mesh {
     fn repairs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let text = serde_json::to_string(&self.inner.repairs).map_err(|e| PyValueError::new_err(e.to_string()))?;
         py.import("json")?.call_method1("loads", (text,))
+    }
+
+    /// info(backend=None)
+    ///
+    /// The report of `shlight mesh info` as a dict: file, format, vertices, triangles, bounds
+    /// (min, max, diagonal), normal_source, albedo (whether the mesh has vertex albedo),
+    /// welded, repairs, ray_offset (the default secondary-ray offset, model units) and backend
+    /// (name, build_seconds, available, embree_version). Builds the ray tracer for `backend`
+    /// ("embree" | "obvhs", default the fastest compiled in) if it is not cached yet, so
+    /// build_seconds is that of the tracer bakes on this mesh use. file and format are None for a
+    /// mesh made from arrays.
+    #[pyo3(signature = (backend=None))]
+    fn info<'py>(&self, py: Python<'py>, backend: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
+        let b = backend_from(backend)?;
+        let tracer = run_short(py, None, || self.tracer(b).map_err(|e| Error(PyValueError::new_err(format!("{}: {}", self.name(), e.0)))))?;
+        let format = self.source.as_ref().and_then(|p| {
+            MeshFormat::from_extension(p).or_else(|| std::fs::read(p).ok().and_then(|bytes| MeshFormat::sniff(&bytes))).map(|f| f.name())
+        });
+        let r = &self.inner;
+        let bounds = r.bounds();
+        let d = PyDict::new(py);
+        d.set_item("file", self.source.as_ref().map(|p| p.display().to_string()))?;
+        d.set_item("format", format)?;
+        d.set_item("vertices", r.positions.len())?;
+        d.set_item("triangles", r.triangles.len())?;
+        let bd = PyDict::new(py);
+        bd.set_item("min", bounds.min.to_vec())?;
+        bd.set_item("max", bounds.max.to_vec())?;
+        bd.set_item("diagonal", bounds.diagonal())?;
+        d.set_item("bounds", bd)?;
+        d.set_item("normal_source", r.normal_source.as_str())?;
+        d.set_item("albedo", r.albedo.is_some())?;
+        d.set_item("welded", self.welded)?;
+        d.set_item("repairs", self.repairs(py)?)?;
+        d.set_item("ray_offset", bounds.ray_offset())?;
+        let be = PyDict::new(py);
+        be.set_item("name", tracer.name())?;
+        be.set_item("build_seconds", tracer.build_seconds())?;
+        be.set_item("available", Backend::available().iter().map(|b| b.name()).collect::<Vec<_>>())?;
+        be.set_item("embree_version", shlight_geometry::embree_version())?;
+        d.set_item("backend", be)?;
+        Ok(d)
     }
 
     /// to_bytes(): the raw encoding pickling uses (no repairs report).

@@ -142,11 +142,46 @@ impl BakeOptions {
         Ok((rebuild, (kw,)))
     }
 
+    /// Python syntax: eval(repr(o)) == o's options (albedo and offset as float32 values).
     fn __repr__(&self) -> String {
+        fn opt<T: std::fmt::Display>(v: &Option<T>) -> String {
+            v.as_ref().map(|x| x.to_string()).unwrap_or_else(|| "None".into())
+        }
+        // f32 values as their shortest decimal (Rust's Display), which reads back exactly.
+        let albedo = match &self.albedo {
+            None => "None".to_string(),
+            Some(v) => format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", ")),
+        };
+        let offset = self.offset.map(|x| format!("{x:?}")).unwrap_or_else(|| "None".into());
         format!(
-            "BakeOptions(lmax={}, mode='{}', samples={}, bounces={}, glossy={}, glossy_samples={:?}, albedo={:?}, seed={}, offset={:?}, backend='{}')",
-            self.lmax, self.mode, self.samples, self.bounces, self.glossy, self.glossy_samples, self.albedo, self.seed, self.offset, self.backend
+            "BakeOptions(lmax={}, mode='{}', samples={}, bounces={}, glossy={}, glossy_samples={}, albedo={albedo}, seed={}, offset={offset}, backend='{}')",
+            self.lmax,
+            self.mode,
+            self.samples,
+            self.bounces,
+            if self.glossy { "True" } else { "False" },
+            opt(&self.glossy_samples),
+            self.seed,
+            self.backend
         )
+    }
+
+    fn __hash__(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.__repr__().hash(&mut h);
+        h.finish()
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        match other.cast::<BakeOptions>() {
+            Ok(o) => {
+                let o = o.get();
+                (self.lmax, &self.mode, self.samples, self.bounces, self.glossy, self.glossy_samples, &self.albedo, self.seed, self.offset, &self.backend)
+                    == (o.lmax, &o.mode, o.samples, o.bounces, o.glossy, o.glossy_samples, &o.albedo, o.seed, o.offset, &o.backend)
+            }
+            Err(_) => false,
+        }
     }
 }
 

@@ -121,7 +121,6 @@ fn relight_err(name: &str) -> impl Fn(shlight_transfer::TransferError) -> Error 
 #[pymethods]
 impl Transfer {
     /// relight(light, rotation=None, *, view=None, phong=32.0, cpca=None, threads=None)
-    /// --
     ///
     /// Per-vertex exit radiance under SH lighting, as `shlight prt relight … -o x.npy`.
     ///
@@ -205,7 +204,6 @@ impl Relighter {
     }
 
     /// relight(light, rotation=None, *, view=None, phong=32.0, threads=None)
-    /// --
     ///
     /// Exit radiance, float32 (vertices, channels): as Transfer.relight (same arguments and
     /// conventions), without rebuilding the layout.
