@@ -11,6 +11,15 @@ impl RenderError {
     pub fn new(msg: impl Into<String>) -> Self {
         RenderError(msg.into())
     }
+    /// The error of a call stopped by its caller (e.g. Ctrl-C in Python), see
+    /// [`crate::pathtrace::path_trace_cancellable`].
+    pub fn interrupted() -> Self {
+        RenderError("interrupted".into())
+    }
+    /// Whether this is [`RenderError::interrupted`].
+    pub fn is_interrupted(&self) -> bool {
+        self.0 == "interrupted"
+    }
     /// The same error with `what: ` in front (e.g. a file name or an option).
     pub fn context(self, what: impl fmt::Display) -> Self {
         RenderError(format!("{what}: {}", self.0))

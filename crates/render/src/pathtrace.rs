@@ -35,7 +35,7 @@ use shlight_geometry::{spawn_ray, Hit, Ray};
 use shlight_maps::Image;
 use shlight_sh::rng::Rng;
 use shlight_transfer::sampling::{grid_dims, tangent_frame};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// How each path vertex gathers the environment.
@@ -247,6 +247,22 @@ pub fn path_trace(
     o: &PathOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<(Image, PathStats)> {
+    path_trace_cancellable(scene, hits, env, albedo, o, progress, &|| false)
+}
+
+/// [`path_trace`] that can be stopped: `cancelled()` is polled (from worker threads) before each
+/// task of [`PIXELS_PER_TASK`] pixels; once it returns true the remaining tasks are skipped and
+/// the call returns [`RenderError::interrupted`]. An image that is returned is complete and the
+/// same as [`path_trace`]'s.
+pub fn path_trace_cancellable(
+    scene: &Scene,
+    hits: &HitBuffer,
+    env: &Environment,
+    albedo: &VertexAlbedo,
+    o: &PathOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    cancelled: &(dyn Fn() -> bool + Sync),
+) -> Result<(Image, PathStats)> {
     if !(1..=MAX_SPP).contains(&o.spp) {
         return Err(RenderError::new(format!("--spp {} is out of range (1..={MAX_SPP})", o.spp)));
     }
@@ -270,9 +286,14 @@ pub fn path_trace(
     let mesh = &scene.mesh;
     let eps = scene.ray_offset;
     let inv_pi = std::f64::consts::FRAC_1_PI;
+    let stopped = AtomicBool::new(false);
     let results: Vec<(Vec<[f64; 3]>, u64)> = pixels
         .par_chunks(PIXELS_PER_TASK)
         .map(|chunk| {
+            if stopped.load(Ordering::Relaxed) || cancelled() {
+                stopped.store(true, Ordering::Relaxed);
+                return (Vec::new(), 0);
+            }
             let mut acc = vec![[0.0f64; 3]; chunk.len()];
             let mut paths: Vec<PathState> = Vec::with_capacity(chunk.len() * o.spp);
             for (slot, &k) in chunk.iter().enumerate() {
@@ -427,6 +448,9 @@ pub fn path_trace(
             (acc, nrays)
         })
         .collect();
+    if stopped.load(Ordering::Relaxed) {
+        return Err(RenderError::interrupted());
+    }
     let mut img = Image::new(hits.width, hits.height)?;
     let mut rays = 0;
     let mut it = pixels.iter();
@@ -498,6 +522,35 @@ mod tests {
         assert!(a.data().iter().all(|&v| (0.0..=0.8 * 2.44 + 1e-5).contains(&v)));
         assert!(path_trace(&s, &hb, &env, &alb, &PathOptions { spp: 0, ..o }, &|_, _| {}).is_err());
         assert!(path_trace(&s, &hb, &env, &VertexAlbedo::PerVertex(vec![[1.0; 3]; 2]), &o, &|_, _| {}).is_err());
+    }
+
+    #[test]
+    fn cancellation_stops_the_path_tracer_and_a_finished_image_is_unchanged() {
+        let s = Scene::new(shapes::icosphere([0.0; 3], 1.0, 2), Backend::Obvhs).unwrap();
+        let cam = PerspectiveCamera::framing(&s.mesh.bounds(), 32, 32).unwrap();
+        let hb = trace_primary(&s, &cam);
+        let (env, alb) = (uniform(1.0), VertexAlbedo::Constant([0.5; 3]));
+        let o = PathOptions { spp: 4, bounces: 1, seed: 3, sampling: Sampling::Mis };
+        // Cancelled from the start: nothing is traced, the error says so.
+        let polls = AtomicUsize::new(0);
+        let traced = AtomicUsize::new(0);
+        let e = path_trace_cancellable(&s, &hb, &env, &alb, &o, &|n, _| { traced.store(n, Ordering::Relaxed) }, &|| {
+            polls.fetch_add(1, Ordering::Relaxed);
+            true
+        })
+        .unwrap_err();
+        assert!(e.is_interrupted(), "{e}");
+        assert_eq!(traced.load(Ordering::Relaxed), 0);
+        assert!(polls.load(Ordering::Relaxed) >= 1);
+        // Cancelled after the first task: the call still fails (no partial image).
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let calls = AtomicUsize::new(0);
+        let r = pool.install(|| path_trace_cancellable(&s, &hb, &env, &alb, &o, &|_, _| {}, &|| calls.fetch_add(1, Ordering::Relaxed) >= 1));
+        assert!(r.unwrap_err().is_interrupted());
+        // Never cancelled: the same image as path_trace.
+        let a = path_trace(&s, &hb, &env, &alb, &o, &|_, _| {}).unwrap().0;
+        let b = path_trace_cancellable(&s, &hb, &env, &alb, &o, &|_, _| {}, &|| false).unwrap().0;
+        assert_eq!(a, b);
     }
 
     /// A light concentrated around +y (a band-limited positive lobe), as SH.
