@@ -434,6 +434,7 @@ def _run_bake(a) -> None:
     progress = None
     if not a.quiet:
         def progress(stage, done, total):
+            _BAR["open"] = done < total
             print(f"\r{stage}: {done}/{total} tasks", end="" if done < total else "\n", file=sys.stderr, flush=True)
     info: dict = {}
     t = bake_prt(mesh, opts, chunks=a.chunks, cpus_per_task=a.cpus_per_task, address=a.address, progress=progress, info=info)
@@ -455,6 +456,16 @@ def _run_bake(a) -> None:
         )
 
 
+_BAR = {"open": False}  # a progress line without its newline yet
+
+
+def _fail(msg: str) -> None:
+    if _BAR["open"]:
+        print(file=sys.stderr)
+        _BAR["open"] = False
+    print(f"{_PROG}: error: {msg}", file=sys.stderr)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """The command line; returns the exit status (0 done, 1 failed, 2 usage error)."""
     p = _parser()
@@ -465,14 +476,14 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         return 0
     except _Usage as e:
         p.print_usage(sys.stderr)
-        print(f"{_PROG}: error: {e}", file=sys.stderr)
+        _fail(str(e))
         return 2
     except KeyboardInterrupt:
-        print(f"{_PROG}: error: interrupted", file=sys.stderr)
+        _fail("interrupted")
         return 1
     except Exception as e:  # noqa: BLE001 - every failure is one line and exit 1
         msg = str(e).splitlines()[0] if str(e) else type(e).__name__
-        print(f"{_PROG}: error: {msg}", file=sys.stderr)
+        _fail(msg)
         return 1
 
 
