@@ -42,6 +42,13 @@ pub struct Shrm {
     build: Option<BuildInfo>,
 }
 
+impl Shrm {
+    /// A map built elsewhere (e.g. by `render`) with the orders chosen for it.
+    pub fn built(inner: RShrm, choice: OrderChoice) -> Shrm {
+        Shrm { inner, build: Some(BuildInfo { choice: Some(choice), given: [false; 3], reference: false }) }
+    }
+}
+
 #[derive(Clone)]
 struct BuildInfo {
     choice: Option<OrderChoice>,
