@@ -76,28 +76,5 @@ pub fn parse_float_list(what: &str, s: &str) -> Result<Vec<f64>> {
 /// the short forms `axis:`, `zyz:` and `quat:` are accepted too.
 /// The result rotates the environment: a light at direction d moves to R d.
 pub fn parse_rotation_spec(spec: &str) -> Result<shlight_sh::rotation::Mat3> {
-    use shlight_sh::rotation as rot;
-    let (kind, values) = spec
-        .split_once(':')
-        .ok_or_else(|| anyhow!("rotation '{spec}': expected KIND:VALUES with KIND axis-angle, euler-zyz, quaternion or matrix"))?;
-    let what = format!("rotation '{spec}'");
-    let m = match kind {
-        "axis-angle" | "axis" => {
-            let v = parse_floats::<4>(&what, values)?;
-            rot::matrix_from_axis_angle([v[0], v[1], v[2]], v[3].to_radians())?
-        }
-        "euler-zyz" | "zyz" => {
-            let v = parse_floats::<3>(&what, values)?;
-            rot::matrix_from_euler_zyz(v[0].to_radians(), v[1].to_radians(), v[2].to_radians())
-        }
-        "quaternion" | "quat" => rot::matrix_from_quaternion(parse_floats::<4>(&what, values)?)?,
-        "matrix" => {
-            let v = parse_floats::<9>(&what, values)?;
-            let m = [[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]];
-            rot::check_rotation(&m).map_err(|e| anyhow!("{what}: {e}"))?;
-            m
-        }
-        other => bail!("rotation '{spec}': unknown kind '{other}' (use axis-angle, euler-zyz, quaternion or matrix)"),
-    };
-    Ok(m)
+    shlight_sh::rotation::parse_spec(spec).map_err(|e| anyhow!("{e}"))
 }
