@@ -11,7 +11,7 @@ use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use rayon::prelude::*;
-use shlight_glossy::brdf_sh::{choose_orders, coefficients, OrderChoice, Spectrum};
+use shlight_glossy::brdf_sh::{choose_orders, coefficients, map_bytes, OrderChoice, Spectrum};
 use shlight_glossy::reference::{brute_force_many, reference_maps, Environment};
 use shlight_glossy::shrm::{build, Shrm as RShrm};
 use shlight_glossy::Brdf;
@@ -300,7 +300,8 @@ enum Input {
 /// lmax (P_L), view_lmax (P_B) and size (grid steps N: N+1 rows in α, 2N columns in β) left as
 /// None are chosen from the BRDF's coefficient decay and this lighting's spectrum so that the
 /// estimated relative RMS error is at most `epsilon`, within `max_mib` MiB (a UserWarning says
-/// when the target cannot be met). rotation: None, a 3x3 matrix, a Rotation or a spec string;
+/// when the target cannot be met); a map of explicit orders larger than `max_mib` is a
+/// ValueError (unlike the CLI, which builds it). rotation: None, a 3x3 matrix, a Rotation or a spec string;
 /// the environment turned by R (a light at d moves to R d). reference=True builds the same maps
 /// by brute-force angular prefiltering of a map (slow; reference_env=N resamples it to a
 /// lat-long 2N×N first). The GIL is released; Ctrl-C is honoured when the build returns.
@@ -393,6 +394,18 @@ fn shrm_build(
         let spectrum = Spectrum::of(&light_probe);
         let choice = choose_orders(&brdf, epsilon, lmax, view_lmax, size, &spectrum, (max_mib * 1024.0 * 1024.0) as u64)
             .map_err(|e| err(format!("{}: {e}", brdf.canonical())))?;
+        // Explicit orders are held to max_mib too (the CLI does not check them; an oversized
+        // map would exhaust memory and abort the interpreter).
+        let bytes = map_bytes(choice.view_lmax, choice.size);
+        if bytes as f64 > max_mib * 1024.0 * 1024.0 {
+            return Err(err(format!(
+                "a map of P_B = {} on a {}×{} grid needs {:.1} MiB, more than max_mib {max_mib} (raise max_mib to build it)",
+                choice.view_lmax,
+                choice.size + 1,
+                2 * choice.size,
+                bytes as f64 / (1024.0 * 1024.0)
+            )));
+        }
         if !choice.meets_target && !given.iter().any(|g| *g) {
             warnings.push(format!(
                 "shrm: the estimate {:.4} does not meet epsilon {epsilon} within the limits (P_B ≤ 16, P_L ≤ 160, max_mib {max_mib}); this is the smallest map within 10% of the smallest estimate that fits",
