@@ -278,3 +278,22 @@ def test_progress_reports_increasing_counts(mesh):
     # The final call reports the last stage complete.
     s, d, n = calls[-1]
     assert d == n and n > 0
+
+
+def test_write_radiance_matches_the_cli_outputs(cli, glossy_prt, light, bunny, mesh, tmp_path):
+    path, t = glossy_prt
+    lpath, c = light
+    b = t.relight(c, SPEC)
+    for ext in ["npy", "ply", "glb"]:
+        want = tmp_path / f"cli.{ext}"
+        cli.run("prt", "relight", path, lpath, "--rotate", SPEC, "--mesh", bunny, "-o", want)
+        got = tmp_path / f"py.{ext}"
+        shlight.write_radiance(got, b, mesh, transfer=t)
+        assert got.read_bytes() == want.read_bytes(), ext
+    assert np.array_equal(np.load(tmp_path / "py.npy"), b)
+    with pytest.raises(ValueError, match="needs the mesh"):
+        shlight.write_radiance(tmp_path / "x.ply", b)
+    with pytest.raises(ValueError, match="does not match"):
+        shlight.write_radiance(tmp_path / "x.ply", b, shlight.Mesh(mesh.positions * 2, mesh.triangles), transfer=t)
+    with pytest.raises(ValueError, match=r"\.npy, \.ply or \.glb"):
+        shlight.write_radiance(tmp_path / "x.txt", b)

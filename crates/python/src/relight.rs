@@ -7,6 +7,7 @@
 //! coefficient `.json` file; an optional rotation turns the environment first (a light at `d`
 //! moves to `R d`).
 use crate::arrays;
+use numpy::PyUntypedArrayMethods;
 use crate::call::{run_long, run_short};
 use crate::errors::{read_file, value_error, write_file_atomic, Error, Result};
 use crate::mesh::Mesh;
@@ -474,7 +475,54 @@ fn export_glb(py: Python<'_>, transfer: &Bound<'_, Transfer>, mesh: &Bound<'_, M
     })
 }
 
+/// write_radiance(path, radiance, mesh=None, *, transfer=None)
+/// --
+///
+/// Write per-vertex exit radiance (e.g. from Transfer.relight) as `shlight prt relight -o`
+/// writes it, by the file's extension: .npy (float32 (vertices, channels), mesh vertex order),
+/// .ply (binary: positions, normals, sRGB-encoded colours of the radiance clamped to [0, 1],
+/// and the radiance as float properties) or .glb (COLOR_0 linear clamped to [0, 1], and
+/// _RADIANCE unclamped). radiance: float32 (vertices, channels), C-contiguous; .ply and .glb
+/// take 1 or 3 channels and need the mesh. transfer: when given, the mesh is checked against
+/// the transfer's mesh hash (as the CLI checks --mesh). Written atomically.
+#[pyfunction]
+#[pyo3(signature = (path, radiance, mesh=None, *, transfer=None))]
+fn write_radiance(py: Python<'_>, path: PathBuf, radiance: &Bound<'_, PyAny>, mesh: Option<&Bound<'_, Mesh>>, transfer: Option<&Bound<'_, Transfer>>) -> PyResult<()> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    if !matches!(ext.as_str(), "npy" | "ply" | "glb") {
+        return Err(PyValueError::new_err(format!("{}: the output must end in .npy, .ply or .glb", path.display())));
+    }
+    let r = arrays::f32_array(radiance, "radiance", &[None, None])?;
+    let (nv, ch) = (r.shape()[0], r.shape()[1]);
+    let data = r.as_slice().map_err(value_error)?;
+    if ext != "npy" && mesh.is_none() {
+        return Err(PyValueError::new_err(format!("{}: .{ext} output needs the mesh (mesh=)", path.display())));
+    }
+    if ext != "npy" && !(ch == 1 || ch == 3) {
+        return Err(PyValueError::new_err(format!("radiance: .{ext} output takes 1 or 3 channels, got {ch}")));
+    }
+    if let Some(m) = mesh {
+        let m = m.get();
+        if let Some(t) = transfer {
+            shlight_transfer::export::check_mesh(&m.inner, &t.get().prt.header).map_err(|e| PyValueError::new_err(format!("{} does not match the transfer: {e}", m.name())))?;
+        }
+        if m.inner.positions.len() != nv {
+            return Err(PyValueError::new_err(format!("radiance: {nv} rows for the mesh's {} vertices", m.inner.positions.len())));
+        }
+    }
+    let mesh = mesh.map(|m| m.get().inner.clone());
+    run_short(py, None, || {
+        let bytes = match ext.as_str() {
+            "npy" => shlight_transfer::export::npy_f32(data, &[nv, ch]),
+            "ply" => shlight_transfer::export::radiance_ply(mesh.as_deref().expect("checked"), data, ch),
+            _ => shlight_transfer::export::radiance_glb(mesh.as_deref().expect("checked"), data, ch),
+        };
+        write_file_atomic(&path, &bytes)
+    })
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(write_radiance, m)?)?;
     m.add_class::<Relighter>()?;
     m.add_class::<Cpca>()?;
     m.add_function(wrap_pyfunction!(compress, m)?)?;
