@@ -224,6 +224,7 @@ impl Shrm {
     fn cols(&self) -> usize {
         self.inner.cols
     }
+    /// Colour channels of the map (3 for RGB lighting).
     #[getter]
     fn channels(&self) -> usize {
         self.inner.channels

@@ -224,10 +224,12 @@ impl Mesh {
     fn albedo<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
         self.inner.albedo.as_ref().map(|a| arrays::to_numpy_f32(py, a.iter().flatten().copied().collect(), &[a.len(), 3])).transpose()
     }
+    /// Number of vertices (V).
     #[getter]
     fn vertex_count(&self) -> usize {
         self.inner.positions.len()
     }
+    /// Number of triangles (T).
     #[getter]
     fn triangle_count(&self) -> usize {
         self.inner.triangles.len()

@@ -255,22 +255,27 @@ impl Transfer {
         d.set_item("albedo", h.albedo.to_vec())?;
         Ok(d)
     }
+    /// Highest SH degree of the transfer ((lmax+1)**2 coefficients per vector).
     #[getter]
     fn lmax(&self) -> u32 {
         self.prt.header.lmax
     }
+    /// "unshadowed", "shadowed" or "interreflected".
     #[getter]
     fn mode(&self) -> &'static str {
         self.prt.header.mode.name()
     }
+    /// Number of vertices (in the mesh's vertex order).
     #[getter]
     fn vertex_count(&self) -> u32 {
         self.prt.header.vertices
     }
+    /// Albedo channels of the diffuse transfer (1 grey, 3 RGB).
     #[getter]
     fn channels(&self) -> u32 {
         self.prt.header.channels
     }
+    /// FNV-1a 64 hash of the mesh's positions and triangles the bake ran on (Mesh.hash).
     #[getter]
     fn mesh_hash(&self) -> u64 {
         self.prt.header.mesh_hash

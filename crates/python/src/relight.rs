@@ -257,6 +257,7 @@ impl Relighter {
     fn lmax(&self) -> usize {
         self.diffuse.lmax()
     }
+    /// Number of vertices (rows of the result).
     #[getter]
     fn vertex_count(&self) -> usize {
         self.diffuse.vertices()
@@ -304,14 +305,17 @@ impl Cpca {
         let py = slf.py();
         Ok((py.get_type::<Cpca>().getattr("from_bytes")?, (slf.get().to_bytes(py),)))
     }
+    /// lmax of the compressed matrices ((lmax+1)**2 rows and columns).
     #[getter]
     fn lmax(&self) -> u32 {
         self.file.lmax
     }
+    /// Number of vertices.
     #[getter]
     fn vertex_count(&self) -> u32 {
         self.file.vertices
     }
+    /// Glossy channels per vertex (1 for self-shadowed matrices).
     #[getter]
     fn glossy_channels(&self) -> u32 {
         self.file.glossy_channels
@@ -398,11 +402,12 @@ fn compress(py: Python<'_>, transfer: &Bound<'_, Transfer>, clusters: usize, pca
     Ok(Cpca { file })
 }
 
-/// compress_report(transfer, clusters=64, pca=8, iterations=20, *, progress=None, threads=None)
+/// compress_report(transfer, clusters=None, pca=None, iterations=20, *, progress=None, threads=None)
 /// --
 ///
 /// The CPCA error report of `shlight prt compress` (its JSON, less the file name): for each
-/// cluster count in `clusters` and PCA count in `pca` (ints or lists), the relative squared
+/// cluster count in `clusters` and PCA count in `pca` (ints or lists of ints; default 64 and
+/// 8, the CLI's), the relative squared
 /// error Σ‖M − M̃‖² / Σ‖M‖² and the floats stored per matrix. Returns a dict with "matrices",
 /// "dimension" and "rows" (a list of dicts with "clusters", "pca", "relative_sq_error",
 /// "floats_per_matrix").

@@ -448,7 +448,7 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
     arrays::to_numpy_f32(py, img.into_data(), &[h, w, 3])
 }
 
-/// render(mesh, light, mode, *, size=512, camera=None, rotate_light=None, background="env",
+/// render(mesh, light, mode, *, size=None, camera=None, rotate_light=None, background="env",
 ///        lmax=None, samples=256, bounces=None, albedo=None, seed=1, spp=None, sampling=None,
 ///        light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None,
 ///        backend=None, weld=False, layout=None, sanitize=False, return_info=False,
@@ -474,7 +474,7 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
 /// segment, sampling "mis" (default for maps) or "cosine" (default for SH light), light_lmax=L
 /// lights it with the SH reconstruction at lmax L).
 ///
-/// size: N, (width, height) or "WxH". camera: None (from +z looking toward −z at the centre of
+/// size: N, (width, height) or "WxH" (default 512x512). camera: None (from +z looking toward −z at the centre of
 /// the bounding box, +y up, 30° vertical field of view, framing the box), a spec string
 /// "ex,ey,ez,tx,ty,tz,ux,uy,uz,fov" or those ten numbers. rotate_light: None, a 3x3 matrix, a
 /// Rotation or a spec string (the environment turned by R: a light at d moves to R d).
@@ -487,7 +487,7 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
 /// info a dict: coverage (bool (height, width), pixels the mesh covers), exposure (the stops
 /// `shlight render` gives a PNG: the light's mean radiance maps to 0.4), camera (its spec),
 /// light_lmax, transfer (the Transfer baked on the fly, or None), shrm (the Shrm built on the
-/// fly, or None), path_stats (dict, mode "reference") .
+/// fly, or None), path_stats (pixels, paths, rays, seconds of mode "reference", else None).
 #[pyfunction]
 #[pyo3(signature = (mesh, light, mode, *, size=None, camera=None, rotate_light=None, background="env", lmax=None, samples=256, bounces=None, albedo=None, seed=1, spp=None, sampling=None, light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None, backend=None, weld=false, layout=None, sanitize=false, return_info=false, progress=None, threads=None))]
 #[allow(clippy::too_many_arguments)]
@@ -731,7 +731,7 @@ fn compare<'py>(py: Python<'py>, image: &Bound<'py, PyAny>, reference: &Bound<'p
                 let data = b.as_slice().map_err(value_error)?.iter().flat_map(|&x| [if x { 1.0f32 } else { 0.0 }; 3]).collect();
                 Mask::Coverage(Image::from_data(s[1], s[0], data).map_err(value_error)?)
             } else {
-                Mask::Coverage(image_from(m, "mask").map_err(|e| if is_path(m) { PyValueError::new_err(format!("mask: {}", e.value(py))) } else { e })?)
+                Mask::Coverage(image_from(m, "mask")?)
             }
         }
     };
