@@ -148,6 +148,9 @@ def test_missing_files_raise_file_not_found(tmp_path, mesh, prt, coeffs):
         shlight.compare(str(gone.with_suffix(".pfm")), str(gone.with_suffix(".pfm")))
     with pytest.raises(FileNotFoundError, match="gone.prt"):
         shlight.render(mesh, coeffs, "shadowed", prt=str(gone.with_suffix(".prt")), size=8)
+    img = np.ones((4, 4, 3), np.float32)
+    with pytest.raises(FileNotFoundError, match="gone.png"):
+        shlight.compare(img, img, mask=str(gone.with_suffix(".png")))
 
 
 def test_corrupt_files_raise_value_error_naming_the_file(tmp_path, data, prt, shrm):
