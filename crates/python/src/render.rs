@@ -350,7 +350,7 @@ fn run_job(py_shrm: Option<&RShrm>, job: &Job, mesh: &Mesh, mesh_name: &str, alb
             let img = hits.gbuffer().shade(|p| map.shade(back(p.normal), back(p.view)))?;
             if py_shrm.is_none() {
                 if let Some(c) = &shrm_choice {
-                    built_shrm = Some((map.clone(), c.clone()));
+                    built_shrm = Some((map.clone(), *c));
                 }
             }
             img
