@@ -363,7 +363,7 @@ fn reconstruct<'py>(
         let rows = if layout == Layout::Faces { 6 * h } else { h };
         ticker.start("reconstructing", rows as u64);
         let cb = |r: usize| ticker.add(r as u64);
-        Ok(shlight_maps::reconstruct::render_with_progress(&c, layout, w, h, Some(&cb)).map_err(|e| Error(value_error(format!("coeffs: {e}"))))?)
+        shlight_maps::reconstruct::render_with_progress(&c, layout, w, h, Some(&cb)).map_err(|e| Error(value_error(format!("coeffs: {e}"))))
     })?;
     map_to_numpy(py, map)
 }

@@ -163,6 +163,11 @@ pub trait HasTable: Real {
     /// `stream`: use non-temporal stores (see [`stream_min_bytes`]).
     #[doc(hidden)]
     fn eval_rows(lmax: usize, dirs: &[[Self; 3]], out: &mut [Self], stream: bool);
+    /// [`HasTable::eval_rows`] that also tells whether every direction is finite and of unit
+    /// length within [`UNIT_TOLERANCE`] (checked on the coordinates the evaluation loads, in the
+    /// same loop; the values of bad directions are computed anyway and are meaningless).
+    #[doc(hidden)]
+    fn eval_rows_checked(lmax: usize, dirs: &[[Self; 3]], out: &mut [Self], stream: bool) -> bool;
 }
 impl HasTable for f32 {
     fn table() -> &'static RecurrenceTable<f32> {
@@ -170,16 +175,10 @@ impl HasTable for f32 {
         T.get_or_init(build_table)
     }
     fn eval_rows(lmax: usize, dirs: &[[f32; 3]], out: &mut [f32], stream: bool) {
-        thread_local! {
-            static SCRATCH: RefCell<Vec<Lanes<f32, 16>>> = const { RefCell::new(Vec::new()) };
-        }
-        SCRATCH.with_borrow_mut(|s| {
-            if lmax <= FAST_LMAX {
-                eval_rows_scalar::<f32, 16>(lmax, dirs, out, stream, s)
-            } else {
-                eval_rows_for::<f32, 16>(lmax, dirs, out, stream, s)
-            }
-        })
+        eval_rows_with::<f32, 16, false>(lmax, dirs, out, stream);
+    }
+    fn eval_rows_checked(lmax: usize, dirs: &[[f32; 3]], out: &mut [f32], stream: bool) -> bool {
+        eval_rows_with::<f32, 16, true>(lmax, dirs, out, stream)
     }
 }
 impl HasTable for f64 {
@@ -188,17 +187,75 @@ impl HasTable for f64 {
         T.get_or_init(build_table)
     }
     fn eval_rows(lmax: usize, dirs: &[[f64; 3]], out: &mut [f64], stream: bool) {
+        eval_rows_with::<f64, 8, false>(lmax, dirs, out, stream);
+    }
+    fn eval_rows_checked(lmax: usize, dirs: &[[f64; 3]], out: &mut [f64], stream: bool) -> bool {
+        eval_rows_with::<f64, 8, true>(lmax, dirs, out, stream)
+    }
+}
+
+/// A thread's reusable block scratch for lanes of `Self` (one per scalar type).
+trait Scratch: Sized + 'static {
+    fn with<R>(f: impl FnOnce(&mut Vec<Self>) -> R) -> R;
+}
+impl Scratch for Lanes<f32, 16> {
+    fn with<R>(f: impl FnOnce(&mut Vec<Self>) -> R) -> R {
+        thread_local! {
+            static SCRATCH: RefCell<Vec<Lanes<f32, 16>>> = const { RefCell::new(Vec::new()) };
+        }
+        SCRATCH.with_borrow_mut(f)
+    }
+}
+impl Scratch for Lanes<f64, 8> {
+    fn with<R>(f: impl FnOnce(&mut Vec<Self>) -> R) -> R {
         thread_local! {
             static SCRATCH: RefCell<Vec<Lanes<f64, 8>>> = const { RefCell::new(Vec::new()) };
         }
-        SCRATCH.with_borrow_mut(|s| {
-            if lmax <= FAST_LMAX {
-                eval_rows_scalar::<f64, 8>(lmax, dirs, out, stream, s)
-            } else {
-                eval_rows_for::<f64, 8>(lmax, dirs, out, stream, s)
-            }
-        })
+        SCRATCH.with_borrow_mut(f)
     }
+}
+
+/// `eval_rows` for `B` lanes of `T`, with the direction check when `CHECK` (then the result
+/// says whether every direction passed; without it, always true).
+#[inline]
+fn eval_rows_with<T: HasTable, const B: usize, const CHECK: bool>(lmax: usize, dirs: &[[T; 3]], out: &mut [T], stream: bool) -> bool
+where
+    Lanes<T, B>: Scratch,
+{
+    Lanes::<T, B>::with(|s| {
+        if lmax <= FAST_LMAX {
+            eval_rows_scalar::<T, B, CHECK>(lmax, dirs, out, stream, s)
+        } else {
+            eval_rows_for::<T, B, CHECK>(lmax, dirs, out, stream, s)
+        }
+    })
+}
+
+/// Whether `(x, y, z)` is finite and of unit length within [`UNIT_TOLERANCE`] (NaN fails both
+/// comparisons; an infinite or overflowing coordinate makes the squared length infinite).
+#[inline(always)]
+fn unit_ok<T: Real>(x: T, y: T, z: T) -> bool {
+    let tol = T::from_f64(UNIT_TOLERANCE);
+    let e = x * x + y * y + z * z - T::ONE;
+    (e <= tol) & (e >= -tol)
+}
+
+/// `(|d|² − 1)²`, summed over a block by the evaluation loops: if the sum is at most
+/// `UNIT_TOLERANCE²` (and so finite), every direction of the block passes [`unit_ok`]; otherwise
+/// (a NaN, an infinity, one bad direction, or many just inside the tolerance) the block is
+/// searched direction by direction. A plain add chain per block: no compare or mask per
+/// direction, which (vectorized by LLVM across the rows of a streaming block) measured +30% at
+/// lmax 2 in f64.
+#[inline(always)]
+fn unit_err2<T: Real>(x: T, y: T, z: T) -> T {
+    let e = x * x + y * y + z * z - T::ONE;
+    e * e
+}
+
+/// Whether a block whose [`unit_err2`] sum is `acc` certainly holds only good directions.
+#[inline(always)]
+fn block_ok<T: Real>(acc: T) -> bool {
+    acc <= T::from_f64(UNIT_TOLERANCE * UNIT_TOLERANCE)
 }
 
 /// The general recurrence; `out` must hold exactly `(lmax+1)²` values, `(x,y,z)` unit length.
@@ -469,15 +526,16 @@ fn stream_copy<T: Copy>(dst: &mut [T], src: &[T]) {
 /// The per-direction batch path: every row straight from the scalar evaluator (exactly
 /// [`eval_basis`]). With streaming stores, `B` rows at a time are evaluated into the L1 scratch
 /// (`64·n` bytes when `B·size_of::<T>() = 64`: whole cache lines) and streamed out from there.
-fn eval_rows_scalar<T: HasTable, const B: usize>(
+fn eval_rows_scalar<T: HasTable, const B: usize, const CHECK: bool>(
     lmax: usize,
     dirs: &[[T; 3]],
     out: &mut [T],
     stream: bool,
     scratch: &mut Vec<Lanes<T, B>>,
-) {
+) -> bool {
     let n = num_coeffs(lmax);
     debug_assert_eq!(out.len(), dirs.len() * n);
+    let mut acc = T::ZERO;
     with_evaluator!(T, lmax, |f, N| {
         // A compile-time row length for the fast paths.
         let n = match N {
@@ -494,6 +552,9 @@ fn eval_rows_scalar<T: HasTable, const B: usize>(
             let mut o_blocks = rest.1.chunks_exact_mut(B * n);
             for (d, o) in (&mut d_blocks).zip(&mut o_blocks) {
                 for (row, d) in rows.chunks_exact_mut(n).zip(d) {
+                    if CHECK {
+                        acc += unit_err2(d[0], d[1], d[2]);
+                    }
                     f(d[0], d[1], d[2], row);
                 }
                 stream_copy(o, rows);
@@ -501,40 +562,44 @@ fn eval_rows_scalar<T: HasTable, const B: usize>(
             rest = (d_blocks.remainder(), o_blocks.into_remainder());
         }
         for (row, d) in rest.1.chunks_exact_mut(n).zip(rest.0) {
+            if CHECK {
+                acc += unit_err2(d[0], d[1], d[2]);
+            }
             f(d[0], d[1], d[2], row);
         }
         if stream {
             Streaming.finish();
         }
     });
+    !CHECK || block_ok(acc)
 }
 
 /// Batch driver for one scalar type with `B` lanes: picks the store kind from the output size.
 /// `scratch` is the calling thread's reusable block scratch (it only ever grows).
 #[inline]
-fn eval_rows_for<T: HasTable, const B: usize>(
+fn eval_rows_for<T: HasTable, const B: usize, const CHECK: bool>(
     lmax: usize,
     dirs: &[[T; 3]],
     out: &mut [T],
     stream: bool,
     scratch: &mut Vec<Lanes<T, B>>,
-) {
+) -> bool {
     if stream {
-        eval_rows_blocked::<T, B, _>(lmax, dirs, out, Streaming, scratch)
+        eval_rows_blocked::<T, B, _, CHECK>(lmax, dirs, out, Streaming, scratch)
     } else {
-        eval_rows_blocked::<T, B, _>(lmax, dirs, out, Plain, scratch)
+        eval_rows_blocked::<T, B, _, CHECK>(lmax, dirs, out, Plain, scratch)
     }
 }
 
 /// The blocked evaluation of a run of directions by the recurrence (see the module docs for the
 /// layout). `out.len() == dirs.len() * (lmax+1)²`, checked by the callers.
-fn eval_rows_blocked<T: HasTable, const B: usize, S: Store>(
+fn eval_rows_blocked<T: HasTable, const B: usize, S: Store, const CHECK: bool>(
     lmax: usize,
     dirs: &[[T; 3]],
     out: &mut [T],
     st: S,
     scratch: &mut Vec<Lanes<T, B>>,
-) {
+) -> bool {
     let n = num_coeffs(lmax);
     debug_assert_eq!(out.len(), dirs.len() * n);
     // Scratch for one block: `tmp[i].0[j]` = value i at direction j (structure of arrays), and a
@@ -546,11 +611,16 @@ fn eval_rows_blocked<T: HasTable, const B: usize, S: Store>(
     let (tmp, rows) = scratch[..2 * n].split_at_mut(n);
     let rows = Lanes::flatten_mut(rows);
     let t = T::table();
+    let mut acc = <Lanes<T, B> as Arith>::ZERO;
     let mut run = |d: &[[T; 3]; B], o: &mut [T]| {
         // Gather the block's coordinates into lanes.
         let x = Lanes(std::array::from_fn(|j| d[j][0]));
         let y = Lanes(std::array::from_fn(|j| d[j][1]));
         let z = Lanes(std::array::from_fn(|j| d[j][2]));
+        if CHECK {
+            let e = x * x + y * y + z * z - <Lanes<T, B> as Arith>::ONE;
+            acc = acc + e * e;
+        }
         eval_recurrence(t, lmax, x, y, z, tmp);
         st.put_block(tmp, o, n, rows);
     };
@@ -568,6 +638,7 @@ fn eval_rows_blocked<T: HasTable, const B: usize, S: Store>(
         run(&padded, o_blocks.into_remainder());
     }
     st.finish();
+    !CHECK || acc.0.iter().all(|&a| block_ok(a))
 }
 
 /// Evaluate the basis at many unit directions into a caller-owned row-major buffer of shape
@@ -619,20 +690,10 @@ pub fn eval_basis_batch_serial<T: HasTable>(lmax: usize, dirs: &[[T; 3]], out: &
 /// `|d|^l` off the sphere, so 1e-3 in |d|² is at most ~l/2000 relative error in band l.
 pub const UNIT_TOLERANCE: f64 = 1e-3;
 
-/// The index of the first direction of `dirs` that is not finite or not unit length within
-/// [`UNIT_TOLERANCE`], if any. The scan is a branch-free reduction (NaN fails both comparisons,
-/// an infinite or overflowing component makes `|d|²` infinite), so the common all-good case
-/// costs a few flops per direction; only a failing block is searched again for the position.
+/// The index of the first direction of `dirs` that fails [`unit_ok`] (the search after a block
+/// has failed).
 fn first_bad_direction<T: Real>(dirs: &[[T; 3]]) -> Option<usize> {
-    let tol = T::from_f64(UNIT_TOLERANCE);
-    let ok = |d: &[T; 3]| {
-        let e = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - T::ONE;
-        e <= tol && e >= -tol
-    };
-    if dirs.iter().fold(true, |all, d| all & ok(d)) {
-        return None;
-    }
-    dirs.iter().position(|d| !ok(d))
+    dirs.iter().position(|d| !unit_ok(d[0], d[1], d[2]))
 }
 
 /// The error [`eval_basis_batch_checked`] returns for direction `row`.
@@ -650,14 +711,19 @@ fn bad_direction<T: Real>(row: usize, d: [T; 3]) -> ShError {
 }
 
 /// [`eval_basis_batch`] that also checks every direction: finite and unit length within
-/// [`UNIT_TOLERANCE`]. The check is fused into the evaluation: each block of directions (the
-/// blocks the parallel split uses, 1024 directions, 12–24 KB) is scanned right before it is
-/// evaluated, while it is in cache, so it adds no pass over memory. The results are the same
-/// bits as [`eval_basis_batch`], with the same choice of stores ([`stream_min_bytes`]).
+/// [`UNIT_TOLERANCE`]. The check is fused into the evaluation loops: the coordinates each row's
+/// evaluation loads are tested there too (a few branch-free flops per direction, folded into a
+/// flag per block of 1024 directions, the blocks the parallel split uses), so it adds no pass
+/// over memory. (A separate scan of each block just before evaluating it, even while the block
+/// is in cache, measured +25–40% at lmax 2: the scan waits on the input's memory reads, which
+/// the evaluation otherwise overlaps with its stores; see [`unit_err2`] for the per-direction
+/// form.) The results are the same bits as
+/// [`eval_basis_batch`], with the same choice of stores ([`stream_min_bytes`]).
 ///
 /// On a bad direction it returns [`ShError::InvalidArgument`] naming the **first** bad row (the
-/// lowest index, whatever the thread count) and its value; `out` is then partly written (blocks
-/// after the bad one are skipped) and should be discarded.
+/// lowest index, whatever the thread count) and its value; `out` is then partly written (the
+/// failing block is evaluated, NaN in, NaN out; blocks after it may be skipped) and should be
+/// discarded.
 pub fn eval_basis_batch_checked<T: HasTable>(lmax: usize, dirs: &[[T; 3]], out: &mut [T]) -> Result<(), ShError> {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let n = check_batch(lmax, dirs, out)?;
@@ -665,11 +731,12 @@ pub fn eval_basis_batch_checked<T: HasTable>(lmax: usize, dirs: &[[T; 3]], out: 
     let bad = if dirs.len() < PARALLEL_MIN_DIRS {
         let mut bad = None;
         for (k, (o, d)) in out.chunks_mut(CHUNK * n).zip(dirs.chunks(CHUNK)).enumerate() {
-            if let Some(i) = first_bad_direction(d) {
-                bad = Some(k * CHUNK + i);
-                break;
+            if !T::eval_rows_checked(lmax, d, o, stream) {
+                if let Some(i) = first_bad_direction(d) {
+                    bad = Some(k * CHUNK + i);
+                    break;
+                }
             }
-            T::eval_rows(lmax, d, o, stream);
         }
         bad
     } else {
@@ -680,11 +747,10 @@ pub fn eval_basis_batch_checked<T: HasTable>(lmax: usize, dirs: &[[T; 3]], out: 
             if k * CHUNK > first.load(Ordering::Relaxed) {
                 return;
             }
-            match first_bad_direction(d) {
-                Some(i) => {
+            if !T::eval_rows_checked(lmax, d, o, stream) {
+                if let Some(i) = first_bad_direction(d) {
                     first.fetch_min(k * CHUNK + i, Ordering::Relaxed);
                 }
-                None => T::eval_rows(lmax, d, o, stream),
             }
         });
         Some(first.into_inner()).filter(|&i| i != usize::MAX)
@@ -815,14 +881,28 @@ mod tests {
                 if row + 7000 < cut {
                     many[row + 7000] = [f64::NAN; 3]; // a later bad row is not the one named
                 }
-                let mut out = vec![0.0; cut * 4];
-                let e = eval_basis_batch_checked(1, &many, &mut out).unwrap_err().to_string();
-                assert!(e.starts_with(&format!("row {row} of the directions")) && e.contains(what), "{e}");
-                let mf: Vec<[f32; 3]> = many.iter().map(|v| v.map(|x| x as f32)).collect();
-                let mut of = vec![0.0f32; cut * 4];
-                let e = eval_basis_batch_checked(1, &mf, &mut of).unwrap_err().to_string();
-                assert!(e.starts_with(&format!("row {row} of the directions")), "{e}");
+                for lmax in [1, 9] {
+                    // The per-direction path and the blocked recurrence.
+                    let n = num_coeffs(lmax);
+                    let mut out = vec![0.0; cut * n];
+                    let e = eval_basis_batch_checked(lmax, &many, &mut out).unwrap_err().to_string();
+                    assert!(e.starts_with(&format!("row {row} of the directions")) && e.contains(what), "{e}");
+                    let mf: Vec<[f32; 3]> = many.iter().map(|v| v.map(|x| x as f32)).collect();
+                    let mut of = vec![0.0f32; cut * n];
+                    let e = eval_basis_batch_checked(lmax, &mf, &mut of).unwrap_err().to_string();
+                    assert!(e.starts_with(&format!("row {row} of the directions")), "{e}");
+                }
             }
+        }
+        // Whole blocks just inside the tolerance (their summed squared errors exceed the block
+        // filter's bound, so each is searched and found good): accepted, same values.
+        let near: Vec<[f64; 3]> = base.iter().map(|d| d.map(|x| x * (1.0009f64).sqrt())).collect();
+        for lmax in [2, 9] {
+            let n = num_coeffs(lmax);
+            let (mut a, mut b) = (vec![0.0; near.len() * n], vec![0.0; near.len() * n]);
+            eval_basis_batch(lmax, &near, &mut a).unwrap();
+            eval_basis_batch_checked(lmax, &near, &mut b).unwrap();
+            assert_eq!(a, b);
         }
         // Within the tolerance: accepted (f32 rounding of a normalized vector, and 1 ± 9e-4).
         let ok = [[0.0f32, 0.0, 1.0], [0.6, 0.8, 0.0], [0.0, (1.0009f32).sqrt(), 0.0], [(0.9991f32).sqrt(), 0.0, 0.0]];
