@@ -331,8 +331,11 @@ fn cache() -> &'static Mutex<HashMap<CacheKey, Arc<BrdfCoeffs>>> {
 }
 
 /// `ρ̂_lpq` of `brdf` up to `(lmax, view_lmax)`: the closed form for pure Phong, the quadrature
-/// otherwise; cached in memory, keyed by the canonical spec and the orders (a request for lower
-/// orders than a cached set is answered by truncating it).
+/// otherwise; cached in memory, keyed by the canonical spec and the orders. Only an exact key is
+/// served from the cache: the quadrature's rule depends on the orders, so a truncated
+/// higher-order set would differ in the last bits, and which one was cached depends on the
+/// process's history. The result is a function of `(brdf, lmax, view_lmax)` alone (the same
+/// map bit for bit in the CLI, in Python and on any worker).
 pub fn coefficients(brdf: &Brdf, lmax: usize, view_lmax: usize) -> Result<Arc<BrdfCoeffs>, GlossyError> {
     if lmax > MAX_LIGHT_LMAX {
         return Err(GlossyError::Invalid(format!("the lighting degree P_L = {lmax} is out of range (at most {MAX_LIGHT_LMAX})")));
@@ -345,10 +348,6 @@ pub fn coefficients(brdf: &Brdf, lmax: usize, view_lmax: usize) -> Result<Arc<Br
         let c = cache().lock().unwrap_or_else(|e| e.into_inner());
         if let Some(v) = c.get(&key) {
             return Ok(v.clone());
-        }
-        if let Some((_, v)) = c.iter().find(|((s, l, p), _)| *s == key.0 && *l >= lmax && *p >= view_lmax) {
-            let t = Arc::new(v.truncate(lmax, view_lmax));
-            return Ok(t);
         }
     }
     let computed = match brdf.zonal_phong() {
@@ -611,6 +610,21 @@ pub fn choose_orders(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn coefficients_depend_on_the_orders_only_not_on_what_is_cached() {
+        // Higher orders cached first (as choose_orders' probes leave them) must not change a
+        // later request for lower orders: it equals the direct quadrature bit for bit.
+        let b = Brdf::parse("blinn:s=9").unwrap();
+        let _ = coefficients(&b, 20, 6).unwrap();
+        let _ = coefficients(&b, 24, 5).unwrap();
+        let got = coefficients(&b, 5, 2).unwrap();
+        let want = quadrature(&b, 5, 2, &QuadratureRule::for_brdf(&b, 5, 2));
+        assert_eq!(got.data, want.data);
+        // (What a truncation of the cached set would have given instead.)
+        assert_ne!(coefficients(&b, 20, 6).unwrap().truncate(5, 2).data, want.data);
+        assert!(Arc::ptr_eq(&got, &coefficients(&b, 5, 2).unwrap()), "an exact request is cached");
+    }
 
     #[test]
     fn legendre_matches_the_basis() {
