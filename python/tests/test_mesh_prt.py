@@ -197,6 +197,8 @@ def test_relighter_under_a_turning_light_matches_one_shot_relights(glossy_prt, l
     _, c = light
     r = shlight.Relighter(t)
     assert r.lmax == 3 and r.vertex_count == 453
+    r2 = pickle.loads(pickle.dumps(r))
+    assert np.array_equal(r2.relight(c, SPEC), r.relight(c, SPEC))
     for deg in range(0, 360, 45):
         spec = f"axis-angle:0,1,0,{deg}"
         assert np.array_equal(r.relight(c, spec), t.relight(c, spec))

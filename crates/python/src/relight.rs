@@ -247,6 +247,12 @@ impl Relighter {
         arrays::to_numpy_f32(py, out, &[self.diffuse.vertices(), channels])
     }
 
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Py<Transfer>, Option<Py<Cpca>>))> {
+        let py = slf.py();
+        let r = slf.get();
+        Ok((py.get_type::<Relighter>().into_any(), (r.transfer.clone_ref(py), r.cpca.as_ref().map(|c| c.clone_ref(py)))))
+    }
+
     /// The transfer this relighter was built from.
     #[getter]
     fn transfer(&self, py: Python<'_>) -> Py<Transfer> {
