@@ -13,9 +13,6 @@ import pytest
 
 import shlight
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-
-
 @pytest.fixture(scope="module")
 def mesh(data):
     return shlight.Mesh.load(data / "meshes" / "bun_zipper_res4.ply")
@@ -234,10 +231,11 @@ def test_bad_option_values(mesh, prt, coeffs, shrm):
         shlight.compare(np.zeros((4, 4, 3)), np.zeros((4, 4, 3), np.float32))
 
 
-def run_child(code, timeout=120):
-    """Run `code` in a fresh interpreter (this checkout's package), printing a line 'STARTED'
-    before its long call; return the process after it printed STARTED."""
-    env = dict(os.environ, PYTHONPATH=os.path.join(ROOT, "python") + os.pathsep + os.environ.get("PYTHONPATH", ""))
+def run_child(code):
+    """Start `code` in a fresh interpreter that imports the same shlight as this one (the code
+    prints STARTED before its long call)."""
+    here = os.path.dirname(os.path.dirname(os.path.abspath(shlight.__file__)))
+    env = dict(os.environ, PYTHONPATH=here + os.pathsep + os.environ.get("PYTHONPATH", ""))
     return subprocess.Popen([sys.executable, "-c", textwrap.dedent(code)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
 
 
