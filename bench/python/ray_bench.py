@@ -44,6 +44,31 @@ def relaunch(argv):
     return subprocess.call([str(NETNS), sys.executable, os.path.abspath(__file__), *argv], env=env)
 
 
+def ns_cpu():
+    """CPU seconds (user + system) used so far by each live process in this PID namespace (the
+    driver, Ray's GCS server, raylet and workers), by pid. Robust to other load on the machine,
+    unlike wall time."""
+    tick = os.sysconf("SC_CLK_TCK")
+    out = {}
+    for p in os.listdir("/proc"):
+        if p.isdigit():
+            try:
+                with open(f"/proc/{p}/stat") as f:
+                    fields = f.read().rsplit(")", 1)[1].split()
+                out[int(p)] = (int(fields[11]) + int(fields[12])) / tick  # utime, stime
+            except (OSError, IndexError, ValueError):
+                pass
+    return out
+
+
+def cpu_since(before):
+    """CPU seconds used since `before` (an ns_cpu()): the growth of the processes alive at both
+    ends, plus all of those started since. A process that exited in between (Ray retires idle
+    workers when a task needs another resource shape) is not counted: it was idle."""
+    now = ns_cpu()
+    return sum(c - before.get(p, 0.0) for p, c in now.items() if c >= before.get(p, 0.0))
+
+
 def sha(b):
     return hashlib.sha256(b).hexdigest()
 
@@ -64,7 +89,7 @@ def extrapolate(report, nodes=64, cores=32, bandwidth=1.25e9, tasks_per_node=4, 
             s = r["summary"]
             nv = report["vertices"] * scale
             chunks = min(nv, tasks_per_node * nodes)
-            core_seconds = s["task_seconds_sum"] * scale
+            core_seconds = s["single_warm_cpu"] * scale  # the single-process bake's CPU time
             b = {
                 "mesh": s["put_seconds"] * scale + report["mesh_bytes"] * scale * nodes / bandwidth,
                 "bvh": report["bvh_build_seconds"][1] * scale,
@@ -122,51 +147,50 @@ def main():
 
     def single(opts, fresh):
         m = shlight.Mesh.load(a.mesh) if fresh else mesh
-        t = time.perf_counter()
+        c, t = ns_cpu(), time.perf_counter()
         tr = shlight.bake_prt(m, opts, threads=a.cpus)
-        return time.perf_counter() - t, tr
+        return time.perf_counter() - t, cpu_since(c), tr
 
     def distributed(opts, chunks, cpus_per_task=1):
         info = {}
-        t = time.perf_counter()
+        c, t = ns_cpu(), time.perf_counter()
         tr = sd.bake_prt(mesh, opts, chunks=chunks, cpus_per_task=cpus_per_task, info=info)
-        return time.perf_counter() - t, tr, info
+        return time.perf_counter() - t, cpu_since(c), tr, info
 
     report["modes"] = {}
     cold_done = False
     for mode in a.modes.split(","):
         opts = shlight.BakeOptions(mode=mode, samples=a.samples)
         r = {"single_warm": [], "single_cold": [], "ray": [], "infos": []}
-        _, ref = single(opts, fresh=False)  # also builds the driver-side mesh's BVH
+        _, _, ref = single(opts, fresh=False)  # also builds the driver-side mesh's BVH
         ref = sha(ref.to_bytes())
-        for rep in range(a.reps):
-            t, tr, info = distributed(opts, a.compare_chunks)
+        for rep in range(a.reps + (0 if cold_done else 1)):
+            t, c, tr, info = distributed(opts, a.compare_chunks)
             assert sha(tr.to_bytes()) == ref, f"{mode}: the Ray bake differs from bake_prt"
             if not cold_done:
-                r["ray_cold"] = t
-                r["ray_cold_info"] = info
+                r["ray_cold"] = [t, c]
                 cold_done = True
             else:
-                r["ray"].append(t)
+                r["ray"].append([t, c])
                 r["infos"].append(info)
-            r["single_warm"].append(single(opts, fresh=False)[0])
-            r["single_cold"].append(single(opts, fresh=True)[0])
-        if not r["ray"]:  # only a cold run: one more
-            t, tr, info = distributed(opts, a.compare_chunks)
-            r["ray"].append(t)
-            r["infos"].append(info)
-        best = min(range(len(r["ray"])), key=lambda k: r["ray"][k])
+            r["single_warm"].append(list(single(opts, fresh=False)[:2]))
+            r["single_cold"].append(list(single(opts, fresh=True)[:2]))
+        best = min(range(len(r["ray"])), key=lambda k: r["ray"][k][0])
         i = r["infos"][best]
+        sw = min(x[0] for x in r["single_warm"])
+        swc = min(x[1] for x in r["single_warm"])
+        rw = min(x[0] for x in r["ray"])
+        rwc = min(x[1] for x in r["ray"])
         r["summary"] = {
-            "single_warm": min(r["single_warm"]), "single_cold": min(r["single_cold"]), "ray_warm": r["ray"][best],
-            "overhead_warm": r["ray"][best] / min(r["single_warm"]) - 1,
+            "single_warm": sw, "single_warm_cpu": swc, "single_cold": min(x[0] for x in r["single_cold"]),
+            "ray_warm": rw, "ray_warm_cpu": rwc,
+            "overhead_wall": rw / sw - 1, "overhead_cpu": rwc / swc - 1,
             "put_seconds": i["put_seconds"], "diffuse_seconds": i["diffuse_seconds"], "combine_seconds": i["combine_seconds"],
             "assemble_seconds": i["assemble_seconds"], "part_bytes": i["part_bytes"], "task_seconds_sum": sum(i["task_seconds"]),
-            "worker_max_rss": i["worker_max_rss"], "prt_bytes": len(tr.to_bytes()),
+            "worker_max_rss": i["worker_max_rss"], "prt_bytes": len(tr.to_bytes()), "loadavg": os.getloadavg()[0],
         }
         if "ray_cold" in r:
-            r["summary"]["ray_cold"] = r["ray_cold"]
-            r["summary"]["overhead_cold"] = r["ray_cold"] / min(r["single_cold"]) - 1
+            r["summary"]["ray_cold"] = r["ray_cold"][0]
         # The driver-side combine alone, from parts computed once (2 threads, as the driver has here).
         parts = [shlight._bake_diffuse_range(mesh, opts, s, e, threads=a.cpus) for s, e in sd._ranges(nv, a.compare_chunks)]
         tc = []
@@ -177,26 +201,31 @@ def main():
         report["modes"][mode] = r
         print(json.dumps({mode: r["summary"]}), file=sys.stderr, flush=True)
 
-    # Wall time against the chunk count (shadowed), 1 CPU per task; plus one 2-CPU task.
+    # Wall and CPU time against the chunk count (shadowed), 1 CPU per task; plus one 2-CPU task.
     opts = shlight.BakeOptions(mode="shadowed", samples=a.samples)
     ref = sha(shlight.bake_prt(mesh, opts, threads=a.cpus).to_bytes())
     table = []
-    configs = [(k, 1) for k in map(int, a.chunks.split(","))] + [(1, a.cpus)]
+    configs = [(k, 1) for k in map(int, a.chunks.split(","))] + [(1, a.cpus)] if a.chunks else []
     for k, c in configs:
         # Each Ray bake next to a single-process one, so that the ratio survives a noisy machine.
         ts, singles, infos = [], [], []
         for _ in range(max(1, a.reps - 1)):
-            t, tr, info = distributed(opts, k, c)
+            t, cpu, tr, info = distributed(opts, k, c)
             assert sha(tr.to_bytes()) == ref, f"{k} chunks: the Ray bake differs from bake_prt"
-            ts.append(t)
+            ts.append([t, cpu])
             infos.append(info)
-            singles.append(single(opts, fresh=False)[0])
-        b = min(range(len(ts)), key=lambda j: ts[j])
-        table.append({"chunks": k, "cpus_per_task": c, "seconds": ts[b], "single_seconds": min(singles),
-                      "ratio": ts[b] / min(singles), "diffuse_seconds": infos[b]["diffuse_seconds"],
-                      "combine_seconds": infos[b]["combine_seconds"], "workers": infos[b]["workers"], "loadavg": os.getloadavg()[0]})
-        print(json.dumps(table[-1]), file=sys.stderr, flush=True)
+            singles.append(list(single(opts, fresh=False)[:2]))
+        b = min(range(len(ts)), key=lambda j: ts[j][0])
+        row = {"chunks": k, "cpus_per_task": c, "seconds": ts[b][0], "cpu": min(x[1] for x in ts),
+               "single_seconds": min(x[0] for x in singles), "single_cpu": min(x[1] for x in singles),
+               "diffuse_seconds": infos[b]["diffuse_seconds"], "combine_seconds": infos[b]["combine_seconds"],
+               "workers": infos[b]["workers"], "loadavg": os.getloadavg()[0]}
+        row["ratio"] = row["seconds"] / row["single_seconds"]
+        row["cpu_ratio"] = row["cpu"] / row["single_cpu"]
+        table.append(row)
+        print(json.dumps(row), file=sys.stderr, flush=True)
     report["chunk_table"] = table
+
     # What one task costs beyond its work: a tiny mesh, no rays (unshadowed), 1 vs 64 tasks.
     small = shlight.Mesh.load(str(ROOT / "data" / "meshes" / "bun_zipper_res4.ply"))
     uo = shlight.BakeOptions(mode="unshadowed")
@@ -213,18 +242,19 @@ def main():
     report["extrapolation"] = extrapolate(report)
 
     # Markdown.
-    print("| mode | single process, 2 threads (warm / cold) s | Ray, %d tasks x 1 CPU (warm / cold) s | overhead warm | driver combine s | parts MB |" % a.compare_chunks)
-    print("|---|---:|---:|---:|---:|---:|")
+    print(f"| mode | single process, {a.cpus} threads: wall s / CPU s | Ray, {a.compare_chunks} tasks x 1 CPU: wall s / CPU s | Ray cold wall s | overhead wall / CPU | driver combine s | parts MB |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
     for mode, r in report["modes"].items():
         s = r["summary"]
         cold = f"{s['ray_cold']:.2f}" if "ray_cold" in s else "-"
-        print(f"| {mode} | {s['single_warm']:.2f} / {s['single_cold']:.2f} | {s['ray_warm']:.2f} / {cold} | {100 * s['overhead_warm']:+.1f}% | "
-              f"{s['combine_seconds']:.3f} | {s['part_bytes'] / 1e6:.1f} |")
+        print(f"| {mode} | {s['single_warm']:.2f} / {s['single_warm_cpu']:.2f} | {s['ray_warm']:.2f} / {s['ray_warm_cpu']:.2f} | {cold} | "
+              f"{100 * s['overhead_wall']:+.1f}% / {100 * s['overhead_cpu']:+.1f}% | {s['combine_seconds']:.3f} | {s['part_bytes'] / 1e6:.1f} |")
     print()
-    print("| chunks | CPUs per task | Ray wall s | single process s (same minute) | Ray / single |")
-    print("|---:|---:|---:|---:|---:|")
+    print("| chunks | CPUs per task | Ray wall s | single wall s (same minute) | wall ratio | Ray CPU s | single CPU s | CPU ratio |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
     for row in table:
-        print(f"| {row['chunks']} | {row['cpus_per_task']} | {row['seconds']:.2f} | {row['single_seconds']:.2f} | {row['ratio']:.3f} |")
+        print(f"| {row['chunks']} | {row['cpus_per_task']} | {row['seconds']:.2f} | {row['single_seconds']:.2f} | {row['ratio']:.3f} | "
+              f"{row['cpu']:.2f} | {row['single_cpu']:.2f} | {row['cpu_ratio']:.3f} |")
     print()
     print("| mesh | mode | single process, 2 threads (measured or scaled) s | 64 nodes x 32 cores (256 tasks of 32 CPUs), estimated s | of which: mesh + BVH / compute / tasks / parts back / combine |")
     print("|---|---|---:|---:|---|")
