@@ -5,15 +5,17 @@ shlight.bake_prt, on the same mesh, in one run.
 Ray runs locally with 2 worker CPUs, inside a private network namespace with loopback only
 (python/tests/netns.sh; needs root): the script re-runs itself there. It measures
 
-* the single-process bake (threads=2) and the Ray bake (2 tasks... chunks tasks of 1 CPU), warm
+* the single-process bake (threads=2) and the Ray bake (--compare-chunks tasks of 1 CPU), warm
   (BVHs already built) and cold (first bake of the session: each worker decodes the mesh and
-  builds its BVH), interleaved, best of --reps;
-* wall time against the chunk count (tasks per round);
+  builds its BVH), interleaved, best of --reps, in wall time and in CPU time (user + system of
+  every process in the namespace: robust to other load on the machine);
+* wall and CPU time against the chunk count (tasks per round), each next to a single-process bake;
 * the pieces of the Ray bake's time: object-store put, the diffuse round, the driver-side
-  combine, part sizes, the workers' peak memory;
+  combine, part sizes, the workers' peak memory, the fixed cost of a task, the BVH build;
 
 checks that every Ray bake gives the single-process bytes, and prints a JSON report (and
-Markdown tables) from which BENCHMARKS.md's extrapolation to a 64-node cluster is computed.
+Markdown tables, with the extrapolation to a 64-node cluster of extrapolate() computed from
+the measured figures).
 
     python3 bench/python/ray_bench.py                       # full bunny, 1024 samples
     python3 bench/python/ray_bench.py --modes shadowed --chunks 1,2,4,8,16,32 --reps 2 --json out.json
@@ -24,6 +26,7 @@ import json
 import os
 import pathlib
 import secrets
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -239,6 +242,7 @@ def main():
     report["per_task_seconds"] = (per[64] - per[1]) / 63
     report["loadavg_end"] = os.getloadavg()
     ray.shutdown()
+    shutil.rmtree(tmp, ignore_errors=True)
     report["extrapolation"] = extrapolate(report)
 
     # Markdown.

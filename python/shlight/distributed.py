@@ -219,7 +219,7 @@ def _positive_int(name: str, v) -> int:
 def _bake(
     mesh,
     options,
-    ranges: Sequence[Tuple[int, int]],
+    ranges: Optional[Sequence[Tuple[int, int]]],
     *,
     cpus_per_task: int = 1,
     address: Optional[str] = None,
@@ -228,13 +228,18 @@ def _bake(
     info: Optional[dict] = None,
 ):
     """The distributed bake over the given vertex ranges (they must tile 0..V; checked by the
-    library). Returns the Transfer; fills `info` (a dict) with timings and counters."""
+    library; None: four per CPU slot of the cluster). Returns the Transfer; fills `info` (a dict)
+    with timings and counters."""
     ray = _import_ray()
     t_start = time.perf_counter()
     started = _connect(ray, address)
-    t_connected = time.perf_counter()
-    stats = {"connect_seconds": t_connected - t_start, "tasks": len(ranges), "cpus_per_task": cpus_per_task}
     try:
+        if ranges is None:
+            slots = int(ray.cluster_resources().get("CPU", 1)) // cpus_per_task
+            nv = mesh.vertex_count
+            ranges = _ranges(nv, max(1, min(4 * max(1, slots), nv)))
+        t_connected = time.perf_counter()
+        stats = {"connect_seconds": t_connected - t_start, "tasks": len(ranges), "cpus_per_task": cpus_per_task}
         key = _digest(mesh)
         mesh_ref = ray.put(mesh)
         opt_ref = ray.put(options)
@@ -321,18 +326,8 @@ def bake_prt(
     cpus_per_task = _positive_int("cpus_per_task", cpus_per_task)
     if chunks is not None:
         chunks = _positive_int("chunks", chunks)
-    nv = mesh.vertex_count
-    if chunks is None:
-        ray = _import_ray()
-        started = _connect(ray, address)
-        try:
-            cpus = int(ray.cluster_resources().get("CPU", 1))
-        finally:
-            if started:
-                ray.shutdown()
-        chunks = 4 * max(1, cpus // cpus_per_task)
-    chunks = max(1, min(chunks, nv))
-    return _bake(mesh, o, _ranges(nv, chunks), cpus_per_task=cpus_per_task, address=address, progress=progress, driver_threads=driver_threads, info=info)
+    ranges = None if chunks is None else _ranges(mesh.vertex_count, max(1, min(chunks, mesh.vertex_count)))
+    return _bake(mesh, o, ranges, cpus_per_task=cpus_per_task, address=address, progress=progress, driver_threads=driver_threads, info=info)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -77,6 +77,11 @@ def run_cases(tmp: str) -> dict:
                                                "workers": info["workers"], "fetches": info["mesh_fetches"]}
                 builds += [[pid, str(path)] for pid, f in zip(info["task_pids"], info["task_fetched"]) if f]
         out["builds"] = builds
+        # The default chunk count: four tasks per CPU slot (2 CPUs here).
+        info = {}
+        path, kw, _, _ = CASES["res2-shadowed"]
+        t = sd.bake_prt(meshes[path], info=info, **kw)
+        out["default_chunks"] = {"sha": sha(t.to_bytes()), "tasks": info["tasks"]}
 
         # An error inside a task: a vertex range past the end of the mesh.
         m4 = meshes[RES4]
@@ -193,6 +198,12 @@ def test_distributed_bytes_equal_single_process_and_cli(ray_run, references, nam
         assert got["sha"] == references[name]["bake_prt"], f"{name} with {k} chunks differs from shlight.bake_prt"
         assert got["sha"] == references[name]["cli"], f"{name} with {k} chunks differs from shlight prt bake"
         assert got["tasks"] == k
+
+
+def test_default_chunk_count(ray_run, references):
+    d = ray_run["default_chunks"]
+    assert d["tasks"] == 8  # 4 per CPU slot, 2 slots
+    assert d["sha"] == references["res2-shadowed"]["bake_prt"]
 
 
 def test_chunk_counts_cover_a_non_divisor():
