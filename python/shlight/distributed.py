@@ -121,8 +121,10 @@ def _remote(fn, cpus: int):
 
     r = _REMOTE.get(fn.__name__)
     if r is None:
-        # max_retries=0: a failing range fails the bake at once (the errors are deterministic).
-        r = _REMOTE[fn.__name__] = ray.remote(max_retries=0)(fn)
+        # Ray's defaults: an exception raised in a task is not retried (they are deterministic);
+        # a task whose worker or node died is retried, which is safe (a range's bytes do not
+        # depend on where it runs).
+        r = _REMOTE[fn.__name__] = ray.remote(fn)
     return r.options(num_cpus=cpus)
 
 
