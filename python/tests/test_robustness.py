@@ -242,6 +242,7 @@ def run_child(code):
 CHILD_SIGINT = """
 import sys, time, shlight
 m = shlight.Mesh.load(sys.argv[1] if len(sys.argv) > 1 else {mesh!r})
+{setup}
 print("STARTED", flush=True)
 t0 = time.monotonic()
 try:
@@ -255,19 +256,22 @@ print("STILL USABLE", t.vertex_count, flush=True)
 
 
 @pytest.mark.parametrize(
-    "call",
+    "setup,call",
     [
-        "shlight.bake_prt(m, lmax=6, samples=1 << 16, threads=1)",
-        "shlight.render(m, {light!r}, 'reference', size=256, spp=4096, threads=1)",
+        ("", "shlight.bake_prt(m, lmax=6, samples=1 << 16, threads=1)"),
+        ("", "shlight.render(m, {light!r}, 'reference', size=256, spp=4096, threads=1)"),
+        # Clustered PCA of 8171 glossy matrices of 625 values into 1024 clusters: minutes.
+        ("g = shlight.bake_prt(m, lmax=4, samples=16, glossy=True, glossy_samples=16)",
+         "shlight.compress(g, clusters=1024, pca=16, iterations=500, threads=1)"),
     ],
-    ids=["bake", "path-tracer"],
+    ids=["bake", "path-tracer", "cpca"],
 )
-def test_ctrl_c_interrupts_a_long_call_promptly(data, call):
+def test_ctrl_c_interrupts_a_long_call_promptly(data, setup, call):
     import time
 
     mesh = str(data / "meshes" / "bun_zipper_res2.ply")
     light = str(data / "probes" / "probulator_grace_latlong.hdr")
-    code = CHILD_SIGINT.format(mesh=mesh, call=call.format(light=light))
+    code = CHILD_SIGINT.format(mesh=mesh, setup=setup, call=call.format(light=light))
     p = run_child(code)
     try:
         assert p.stdout.readline().strip() == "STARTED"

@@ -401,7 +401,7 @@ fn compress(py: Python<'_>, transfer: &Bound<'_, Transfer>, clusters: usize, pca
     }
     let file = run_long(py, progress, threads, |ticker| {
         ticker.start("cpca", 1);
-        let fit = cpca::fit(pts, dim, &CpcaOptions { clusters, pca, iterations }).map_err(value_error)?;
+        let fit = cpca::fit_cancellable(pts, dim, &CpcaOptions { clusters, pca, iterations }, &|| ticker.is_cancelled())?;
         ticker.add(1);
         Ok(CpcaFile::from_fit(prt, &fit))
     })?;
@@ -444,7 +444,7 @@ fn compress_report<'py>(
     }
     let rows = run_long(py, progress, threads, |ticker| {
         ticker.start("cpca", ks.len() as u64);
-        Ok(cpca::error_table(pts, dim, &ks, &ns, iterations).map_err(value_error)?)
+        Ok(cpca::error_table_cancellable(pts, dim, &ks, &ns, iterations, &|| ticker.is_cancelled(), &|_| ticker.add(1))?)
     })?;
     let d = PyDict::new(py);
     d.set_item("matrices", pts.len() / dim)?;

@@ -196,6 +196,11 @@ fn split(points: &[f32], dim: usize, members: &[usize], c: &[f64]) -> (Vec<usize
 
 /// Cluster `points` (`[point][dim]`) into `k` clusters; returns (assignment, centroids `[k][dim]`).
 pub fn cluster(points: &[f32], dim: usize, k: usize, iterations: usize) -> (Vec<u32>, Vec<f64>) {
+    cluster_cancellable(points, dim, k, iterations, &|| false).expect("never cancelled")
+}
+
+/// [`cluster`], polling `cancelled` between splits and iterations: `None` once it returns true.
+pub fn cluster_cancellable(points: &[f32], dim: usize, k: usize, iterations: usize, cancelled: &(dyn Fn() -> bool + Sync)) -> Option<(Vec<u32>, Vec<f64>)> {
     let m = points.len() / dim;
     let k = k.clamp(1, m.max(1));
     let mut groups: Vec<Vec<usize>> = vec![(0..m).collect()];
@@ -203,6 +208,9 @@ pub fn cluster(points: &[f32], dim: usize, k: usize, iterations: usize) -> (Vec<
     let distortion = |g: &[usize], c: &[f64]| g.iter().map(|&p| dist2(&points[p * dim..(p + 1) * dim], c)).sum::<f64>();
     let mut dist: Vec<f64> = vec![distortion(&groups[0], &means[0])];
     while groups.len() < k {
+        if cancelled() {
+            return None;
+        }
         let (j, _) = dist
             .iter()
             .enumerate()
@@ -230,6 +238,9 @@ pub fn cluster(points: &[f32], dim: usize, k: usize, iterations: usize) -> (Vec<
         }
     }
     for _ in 0..iterations {
+        if cancelled() {
+            return None;
+        }
         let cf: Vec<f32> = centroids.iter().map(|v| *v as f32).collect();
         let cn: Vec<f64> = cf.chunks_exact(dim).map(|c| c.iter().map(|v| (*v as f64) * (*v as f64)).sum()).collect();
         let new: Vec<(u32, f64)> = (0..m).into_par_iter().map(|p| nearest(&points[p * dim..(p + 1) * dim], &cf, &cn, dim)).collect();
@@ -270,7 +281,7 @@ pub fn cluster(points: &[f32], dim: usize, k: usize, iterations: usize) -> (Vec<
             break;
         }
     }
-    (assign, centroids)
+    Some((assign, centroids))
 }
 
 /// PCA of one cluster: (mean, basis rows `[pca][dim]`, eigenvalues).
@@ -438,6 +449,12 @@ fn orthonormalize(v: &mut [Vec<f64>]) {
 
 /// Fit CPCA to `points` (`[point][dim]`, at least one point).
 pub fn fit(points: &[f32], dim: usize, o: &CpcaOptions) -> Result<Cpca, TransferError> {
+    fit_cancellable(points, dim, o, &|| false)
+}
+
+/// [`fit`], polling `cancelled` between clustering steps and cluster decompositions; returns
+/// [`TransferError::interrupted`] once it says true (for Ctrl-C from Python).
+pub fn fit_cancellable(points: &[f32], dim: usize, o: &CpcaOptions, cancelled: &(dyn Fn() -> bool + Sync)) -> Result<Cpca, TransferError> {
     if dim == 0 || points.is_empty() || points.len() % dim != 0 {
         return Err(TransferError::new("CPCA needs at least one point of the given dimension"));
     }
@@ -451,13 +468,19 @@ pub fn fit(points: &[f32], dim: usize, o: &CpcaOptions) -> Result<Cpca, Transfer
         return Err(TransferError::new(format!("value {i} of the matrices is not finite")));
     }
     let m = points.len() / dim;
-    let (assign, _) = cluster(points, dim, o.clusters, o.iterations);
+    let (assign, _) = cluster_cancellable(points, dim, o.clusters, o.iterations, cancelled).ok_or_else(TransferError::interrupted)?;
     let k = assign.iter().map(|a| *a as usize + 1).max().unwrap_or(1);
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); k];
     for (p, &a) in assign.iter().enumerate() {
         members[a as usize].push(p);
     }
-    let fits: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> = members.iter().map(|g| cluster_pca(points, dim, g, o.pca)).collect();
+    let mut fits: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> = Vec::with_capacity(k);
+    for g in &members {
+        if cancelled() {
+            return Err(TransferError::interrupted());
+        }
+        fits.push(cluster_pca(points, dim, g, o.pca));
+    }
     let pca = o.pca;
     let per_point: Vec<(Vec<f32>, Vec<f64>)> = (0..m)
         .into_par_iter()
@@ -514,11 +537,25 @@ pub struct ErrorRow {
 /// The reconstruction error for every cluster count in `clusters` and PCA count in `pcas`
 /// (one clustering and one decomposition per cluster count, with max(pcas) vectors).
 pub fn error_table(points: &[f32], dim: usize, clusters: &[usize], pcas: &[usize], iterations: usize) -> Result<Vec<ErrorRow>, TransferError> {
+    error_table_cancellable(points, dim, clusters, pcas, iterations, &|| false, &|_| {})
+}
+
+/// [`error_table`], polling `cancelled` (see [`fit_cancellable`]) and calling `done(k)` after
+/// the k-th cluster count.
+pub fn error_table_cancellable(
+    points: &[f32],
+    dim: usize,
+    clusters: &[usize],
+    pcas: &[usize],
+    iterations: usize,
+    cancelled: &(dyn Fn() -> bool + Sync),
+    done: &dyn Fn(usize),
+) -> Result<Vec<ErrorRow>, TransferError> {
     let pmax = pcas.iter().copied().max().unwrap_or(0);
     let m = points.len() / dim.max(1);
     let mut rows = Vec::new();
-    for &k in clusters {
-        let fitted = fit(points, dim, &CpcaOptions { clusters: k, pca: pmax, iterations })?;
+    for (done_count, &k) in clusters.iter().enumerate() {
+        let fitted = fit_cancellable(points, dim, &CpcaOptions { clusters: k, pca: pmax, iterations }, cancelled)?;
         let kk = fitted.clusters.len();
         for &n in pcas {
             rows.push(ErrorRow {
@@ -528,6 +565,7 @@ pub fn error_table(points: &[f32], dim: usize, clusters: &[usize], pcas: &[usize
                 floats_per_matrix: n as f64 + (kk * (n + 1) * dim) as f64 / m.max(1) as f64,
             });
         }
+        done(done_count + 1);
     }
     Ok(rows)
 }
