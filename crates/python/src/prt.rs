@@ -409,7 +409,14 @@ fn _bake_combine<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let m = mesh.get();
     let ro = options.for_mesh(m);
-    let blobs: Vec<Vec<u8>> = parts.iter().map(|p| p.extract::<Vec<u8>>()).collect::<PyResult<_>>()?;
+    // Borrowed, not copied: the parts can be tens of MB each. The list and its bytes objects stay
+    // alive (and bytes are immutable) for the whole call.
+    let held: Vec<Bound<'py, PyBytes>> = parts
+        .iter()
+        .enumerate()
+        .map(|(k, p)| p.cast_into::<PyBytes>().map_err(|_| PyValueError::new_err(format!("parts[{k}]: expected bytes from _bake_diffuse_range"))))
+        .collect::<PyResult<_>>()?;
+    let blobs: Vec<&[u8]> = held.iter().map(|b| b.as_bytes()).collect();
     let channels = match &ro.albedo {
         Albedo::Mesh => 3,
         Albedo::Constant(v) => v.len(),
