@@ -35,7 +35,7 @@ import hashlib
 import os
 import sys
 import time
-from typing import Callable, List, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from . import _shlight
 
@@ -113,7 +113,7 @@ def _glossy_task(key, boxed_mesh, options, total, start, end, cpus):
     return g, _task_info(t0, fetched, threads)
 
 
-_REMOTE = {}
+_REMOTE: Dict[str, Any] = {}
 
 
 def _remote(fn, cpus: int):
@@ -241,7 +241,7 @@ def _bake(
             nv = mesh.vertex_count
             ranges = _ranges(nv, max(1, min(4 * max(1, slots), nv)))
         t_connected = time.perf_counter()
-        stats = {"connect_seconds": t_connected - t_start, "tasks": len(ranges), "cpus_per_task": cpus_per_task}
+        stats: Dict[str, Any] = {"connect_seconds": t_connected - t_start, "tasks": len(ranges), "cpus_per_task": cpus_per_task}
         key = _digest(mesh)
         mesh_ref = ray.put(mesh)
         opt_ref = ray.put(options)
