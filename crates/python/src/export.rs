@@ -11,9 +11,6 @@ use shlight_export::{ExportOptions, Target};
 use shlight_sh::coeffs_file::CoeffsFile;
 use std::path::PathBuf;
 
-/// load_coeffs(path)
-/// --
-///
 /// Read a coefficient file (as `shlight project` writes): returns (coeffs, info) with coeffs a
 /// float64 array ((lmax+1)**2, channels) and info a dict of the file's other keys (quantity,
 /// source, layout, window, ...).
@@ -51,9 +48,6 @@ fn file_of(coeffs: &Bound<'_, PyAny>, quantity: &str, source: Option<String>, ex
     Ok(file)
 }
 
-/// save_coeffs(path, coeffs, quantity="radiance", source=None, **extra)
-/// --
-///
 /// Write a coefficient file (atomically) that every `shlight` command reads. coeffs: shape
 /// ((lmax+1)**2,) or ((lmax+1)**2, channels); extra keys (JSON-serializable) are recorded as is.
 #[pyfunction]
@@ -63,9 +57,6 @@ fn save_coeffs(path: PathBuf, coeffs: &Bound<'_, PyAny>, quantity: &str, source:
     Ok(write_file_atomic(&path, file.to_json_string().as_bytes())?)
 }
 
-/// export(coeffs, target, quantity="radiance", lmax=None, name=None, source=None)
-/// --
-///
 /// Coefficients in the form an engine reads, as `shlight export --to TARGET`: target one of
 /// "threejs" (LightProbe, Object3D.toJSON), "gltf" (EXT_lights_image_based light), "unity"
 /// (SphericalHarmonicsL2 + unity_SH* constants), "glsl", "hlsl", "wgsl" (shader snippets, lmax
@@ -81,9 +72,6 @@ fn export(coeffs: &Bound<'_, PyAny>, target: &str, quantity: &str, lmax: Option<
     Ok((out.text, out.notes))
 }
 
-/// import_export(text, target)
-/// --
-///
 /// Parse text written by export() for target back into radiance coefficients in shlight's frame
 /// (float64 ((lmax+1)**2, 3)).
 #[pyfunction]

@@ -11,9 +11,6 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
-/// Mesh(positions, triangles, albedo=None)
-/// --
-///
 /// A triangle mesh as shlight uses it: float32 positions (V, 3) in model units, unit vertex
 /// normals (V, 3), uint32 triangles (T, 3) wound counter-clockwise seen from the front (geometric
 /// normal (p1-p0)x(p2-p0)), optional linear albedo (V, 3). Built from arrays (normals

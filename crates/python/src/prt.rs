@@ -15,10 +15,6 @@ use shlight_transfer::format::PrtFile;
 use shlight_transfer::{Albedo, BakeOptions as ROptions, BakeStats, DiffusePart, Mode};
 use std::path::PathBuf;
 
-/// BakeOptions(lmax=4, mode="shadowed", samples=256, bounces=None, glossy=False,
-///             glossy_samples=None, albedo=None, seed=1, offset=None, backend=None)
-/// --
-///
 /// Everything a PRT bake depends on, checked once; the same names and defaults as
 /// `shlight prt bake`. mode: "unshadowed" | "shadowed" | "interreflected" (bounces default 3
 /// there). albedo: one value (grey) or three (RGB) in [0, 1]; None takes the mesh's vertex
@@ -342,9 +338,6 @@ fn options_or_kwargs(options: Option<BakeOptions>, kwargs: Option<&Bound<'_, PyD
     }
 }
 
-/// bake_prt(mesh, options=None, *, progress=None, threads=None, **options)
-/// --
-///
 /// Bake per-vertex transfer by ray tracing the mesh against itself (Sloan, Kautz & Snyder 2002),
 /// as `shlight prt bake`: diffuse transfer vectors T_i = (rho/pi) ∫ V(s) max(N·s,0) y_i(s) ds per
 /// vertex and albedo channel (unshadowed exact; shadowed by stratified cosine-weighted rays;

@@ -175,9 +175,6 @@ impl Transfer {
     }
 }
 
-/// Relighter(transfer, cpca=None)
-/// --
-///
 /// A transfer laid out for fast relighting (rows padded for SIMD; glossy matrices packed when
 /// symmetric, built on first glossy use), to relight many times: e.g. under a turning
 /// environment, `Relighter(t).relight(coeffs, rotation)` in a loop. Same results as
@@ -380,9 +377,6 @@ fn counts(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<usize>> {
     obj.extract::<Vec<usize>>().map_err(|_| PyTypeError::new_err(format!("{name}: expected a non-negative integer or a list of them, got {}", arrays::describe(obj))))
 }
 
-/// compress(transfer, clusters=64, pca=8, iterations=20, *, progress=None, threads=None)
-/// --
-///
 /// Clustered PCA of the glossy transfer matrices (Sloan, Hall, Hart & Snyder 2003), as
 /// `shlight prt compress --clusters K --pca N -o x.cpca`: LBG splitting then `iterations` Lloyd
 /// iterations, then per cluster the top `pca` principal components. Deterministic (the same
@@ -408,9 +402,6 @@ fn compress(py: Python<'_>, transfer: &Bound<'_, Transfer>, clusters: usize, pca
     Ok(Cpca { file })
 }
 
-/// compress_report(transfer, clusters=None, pca=None, iterations=20, *, progress=None, threads=None)
-/// --
-///
 /// The CPCA error report of `shlight prt compress` (its JSON, less the file name): for each
 /// cluster count in `clusters` and PCA count in `pca` (ints or lists of ints; default 64 and
 /// 8, the CLI's), the relative squared
@@ -462,9 +453,6 @@ fn compress_report<'py>(
     Ok(d)
 }
 
-/// export_glb(transfer, mesh, path, cpca=None)
-/// --
-///
 /// Write the mesh with its diffuse transfer as one GLB (`_SH_T<j>` vertex attributes), and with
 /// cpca= its compressed glossy transfer (`_SH_CPCA_*` attributes and the cluster matrices; see
 /// docs/formats.md), as `shlight prt export`; `shlight view` opens it. The mesh must be the one
@@ -486,9 +474,6 @@ fn export_glb(py: Python<'_>, transfer: &Bound<'_, Transfer>, mesh: &Bound<'_, M
     })
 }
 
-/// write_radiance(path, radiance, mesh=None, *, transfer=None)
-/// --
-///
 /// Write per-vertex exit radiance (e.g. from Transfer.relight) as `shlight prt relight -o`
 /// writes it, by the file's extension: .npy (float32 (vertices, channels), mesh vertex order),
 /// .ply (binary: positions, normals, sRGB-encoded colours of the radiance clamped to [0, 1],
