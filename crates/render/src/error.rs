@@ -3,7 +3,7 @@
 use std::fmt;
 
 /// A rendering failure: a bad option, a mismatch between inputs, or an error from a lower crate
-/// (maps, geometry, transfer, SH), carried as its message.
+/// (maps, geometry, transfer, glossy, SH), carried as its message.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RenderError(pub String);
 
@@ -44,7 +44,7 @@ macro_rules! from_error {
     )*};
 }
 
-from_error!(shlight_maps::MapError, shlight_geometry::GeometryError, shlight_transfer::TransferError, shlight_sh::ShError);
+from_error!(shlight_maps::MapError, shlight_geometry::GeometryError, shlight_transfer::TransferError, shlight_sh::ShError, shlight_glossy::GlossyError);
 
 /// `Result` with [`RenderError`].
 pub type Result<T> = std::result::Result<T, RenderError>;

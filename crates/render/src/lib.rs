@@ -28,6 +28,13 @@
 //! * [`prt`]: diffuse and glossy PRT from a `.prt` bake, interpolated per pixel;
 //! * [`pathtrace`]: the seeded Monte Carlo path tracer the PRT modes are checked against;
 //! * [`compare`]: relative-error statistics and heat maps with a colour bar ([`font`] labels it).
+//!
+//! ## Jobs: what the CLI and the Python package run
+//! * [`job`]: a render of `shlight render` / `shlight.render` from its parsed options and read
+//!   inputs: the checks, what to bake or build per mode, the light's projection, the shading;
+//! * [`shrm_build`]: an SH reflection map of `shlight shrm build` / `shlight.shrm_build`: the
+//!   checks, the order choice with its notes and warnings as data, the build;
+//! * [`spelling`]: how each front end names its options in those messages.
 pub mod camera;
 pub mod figures;
 
@@ -40,6 +47,11 @@ pub mod mesh;
 pub mod pathtrace;
 pub mod perspective;
 pub mod prt;
+
+// The jobs both front ends run.
+pub mod job;
+pub mod shrm_build;
+pub mod spelling;
 
 pub use camera::{intersect_sphere, Hit, OrthoCamera, Ray, SurfacePoint, GBuffer};
 pub use shlight_maps::Image;

@@ -1,23 +1,24 @@
 //! `shlight shrm`: SH reflection maps (Ramamoorthi & Hanrahan 2002) for glossy BRDFs: build,
-//! evaluate, render spheres against brute force, export per-coefficient images.
+//! evaluate, render spheres against brute force, export per-coefficient images. A build is
+//! `shlight_render::shrm_build` (which `shlight.shrm_build` runs too).
 use crate::common::{parse_floats, parse_rotation_spec, read_coeffs, write_output};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::json;
-use shlight_glossy::brdf_sh::{choose_orders, coefficients, OrderChoice, Spectrum};
-use shlight_glossy::reference::{brute_force_many, reference_maps, Environment};
-use shlight_glossy::shrm::{build, Shrm};
+use shlight_glossy::reference::{brute_force_many, Environment};
+use shlight_glossy::shrm::Shrm;
 use shlight_glossy::Brdf;
-use shlight_maps::convert::resample;
 use shlight_maps::io::{encode_image, output_format, ToneMap, WriteOptions};
 use shlight_maps::load::encode_map;
-use shlight_maps::{project, EnvMap, Image, Layout, ProjectOptions};
+use shlight_maps::{EnvMap, Image, Layout};
 use shlight_render::figures::{difference, AUTO_EXPOSURE_KEY};
 use shlight_geometry::{Backend, LoadOptions, Mesh};
 use shlight_render::mesh::{trace_primary, Scene};
 use shlight_render::perspective::PerspectiveCamera;
+use shlight_render::shrm_build::{plan_shrm_build, reference_environment, Level, ShrmBuildOptions, ShrmLight, ShrmMessage};
+use shlight_render::spelling::Spelling;
 use shlight_render::GBuffer;
-use shlight_sh::{ShCoeffs, ShRotation};
 use shlight_sh::irradiance::LUMINANCE;
+use shlight_transfer::progress::Silent;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -206,134 +207,44 @@ fn is_json(p: &Path) -> bool {
     p.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("json"))
 }
 
-/// The degree the lighting's spectrum is measured to before the orders are chosen.
-const SPECTRUM_LMAX: usize = 32;
-
 fn run_build(a: BuildArgs) -> Result<()> {
     let brdf = Brdf::parse(&a.brdf).map_err(|e| anyhow!("--brdf: {e}"))?;
     if a.output.extension().and_then(|e| e.to_str()) != Some("shrm") {
         bail!("{}: the output must be a .shrm file", a.output.display());
     }
-    if !(a.epsilon > 0.0 && a.epsilon < 1.0) {
-        bail!("--epsilon {} must lie in (0, 1)", a.epsilon);
-    }
-    if !(a.max_mib.is_finite() && a.max_mib > 0.0) {
-        bail!("--max-mib {} must be a positive number", a.max_mib);
-    }
-    if a.reference && is_json(&a.input) {
-        bail!("{}: --reference needs an environment map (brute force runs over its texels), not coefficients", a.input.display());
-    }
-    if a.reference_env.is_some() && !a.reference {
-        bail!("--reference-env is for --reference");
-    }
     let rotation = a.rotate.as_deref().map(parse_rotation_spec).transpose().map_err(|e| anyhow!("--rotate: {e}"))?;
-    if rotation.is_some() && a.reference {
-        bail!("--rotate is not supported with --reference (rotate the map itself first, e.g. with `shlight convert`)");
-    }
-    // Validate the explicit orders early (choose_orders repeats the check with the same words).
-    if let Some(n) = a.size {
-        if !(2..=4096).contains(&n) {
-            bail!("--size {n} is out of range (2..=4096 grid steps)");
-        }
-    }
-    let source = a.input.display().to_string();
-    let rotate = |c: ShCoeffs| -> Result<ShCoeffs> {
-        match &rotation {
-            Some(r) => Ok(ShRotation::from_matrix(c.lmax(), r)?.apply(&c)?),
-            None => Ok(c),
-        }
+    let opts = ShrmBuildOptions {
+        brdf,
+        lmax: a.lmax,
+        view_lmax: a.view_lmax,
+        size: a.size,
+        rotation,
+        epsilon: a.epsilon,
+        max_mib: a.max_mib,
+        reference: a.reference,
+        reference_env: a.reference_env,
+        reference_view_extra: a.reference_view_extra,
+        strict_budget: false,
+        spelling: Spelling::Cli,
     };
-    let (map, light_probe) = if is_json(&a.input) {
+    let name = a.input.display().to_string();
+    opts.check(!is_json(&a.input), &name)?;
+    let light = if is_json(&a.input) {
         let f = read_coeffs(&a.input)?;
-        if f.quantity != "radiance" {
-            bail!("{}: holds \"{}\", but a reflection map filters radiance", a.input.display(), f.quantity);
-        }
-        (None, rotate(f.coeffs)?)
+        ShrmLight::Coeffs { coeffs: f.coeffs, quantity: f.quantity }
     } else {
-        let m = load_map(&a.input, a.layout.as_deref())?;
-        let c = project(&m, &ProjectOptions::new(SPECTRUM_LMAX)).map_err(|e| anyhow!("{}: {e}", a.input.display()))?;
-        (Some(m), rotate(c)?)
+        ShrmLight::Map(load_map(&a.input, a.layout.as_deref())?)
     };
-    let spectrum = Spectrum::of(&light_probe);
-    let choice: OrderChoice =
-        choose_orders(&brdf, a.epsilon, a.lmax, a.view_lmax, a.size, &spectrum, (a.max_mib * 1024.0 * 1024.0) as u64)
-            .map_err(|e| anyhow!("{}: {e}", brdf.canonical()))?;
-    let chosen = |given: Option<usize>| if given.is_some() { "given" } else { "chosen" };
-    eprintln!(
-        "shrm: {}: P_L = {} ({}), P_B = {} ({}), grid {}×{} ({}); estimated relative RMS error {:.4} (truncation {:.4}, interpolation {:.4}) for this lighting's spectrum{}",
-        brdf.canonical(),
-        choice.lmax,
-        chosen(a.lmax),
-        choice.view_lmax,
-        chosen(a.view_lmax),
-        choice.size + 1,
-        2 * choice.size,
-        chosen(a.size),
-        choice.estimate.total(),
-        choice.estimate.truncation,
-        choice.estimate.interpolation,
-        if choice.reliable { "" } else { " (a lower bound: the view degrees beyond the probe still hold energy)" }
-    );
-    if !choice.meets_target {
-        if a.lmax.is_some() || a.view_lmax.is_some() || a.size.is_some() {
-            eprintln!("shrm: note: with the orders given, the estimate {:.4} is above --epsilon {}", choice.estimate.total(), a.epsilon);
-        } else {
-            eprintln!(
-                "shrm: warning: the estimate {:.4} does not meet --epsilon {} within the limits (P_B ≤ 16, P_L ≤ 160, --max-mib {}); this is the smallest map within 10% of the smallest estimate that fits",
-                choice.estimate.total(),
-                a.epsilon,
-                a.max_mib
-            );
-        }
-    }
-    let t0 = Instant::now();
-    let mut shrm = if a.reference {
-        let map = map.as_ref().expect("checked: a map");
-        let env_map = match a.reference_env {
-            Some(n) => resample(map, Layout::LatLong, 2 * n, n, 4).map_err(|e| anyhow!("{}: {e}", a.input.display()))?,
-            None => map.clone(),
-        };
-        let env = Environment::from_envmap(&env_map);
-        let r = reference_maps(&brdf, &env, choice.view_lmax, choice.size, a.reference_view_extra).map_err(|e| anyhow!("{e}"))?;
-        eprintln!("shrm: brute-force angular prefiltering over {} texels in {:.3} s", env.len(), t0.elapsed().as_secs_f64());
-        r
-    } else {
-        let light = if choice.lmax > light_probe.lmax() {
-            match &map {
-                Some(m) => rotate(project(m, &ProjectOptions::new(choice.lmax)).map_err(|e| anyhow!("{}: {e}", a.input.display()))?)?,
-                None => {
-                    eprintln!(
-                        "shrm: warning: {} has lmax {}, so bands {}..={} of the lighting are zero",
-                        a.input.display(),
-                        light_probe.lmax(),
-                        light_probe.lmax() + 1,
-                        choice.lmax
-                    );
-                    light_probe.clone()
-                }
-            }
-        } else {
-            light_probe.with_lmax(choice.lmax)?
-        };
-        let t1 = Instant::now();
-        let co = coefficients(&brdf, choice.lmax, choice.view_lmax).map_err(|e| anyhow!("{e}"))?;
-        let t2 = Instant::now();
-        let m = build(&light, &brdf, &co, choice.lmax, choice.view_lmax, choice.size).map_err(|e| anyhow!("{e}"))?;
-        eprintln!(
-            "shrm: frequency-space build in {:.3} s (lighting projection {:.3} s, BRDF coefficients {:.3} s, maps {:.3} s)",
-            t0.elapsed().as_secs_f64(),
-            (t1 - t0).as_secs_f64(),
-            (t2 - t1).as_secs_f64(),
-            t2.elapsed().as_secs_f64()
-        );
-        m
+    let say = |m: &ShrmMessage| match m.level {
+        Level::Info => eprintln!("shrm: {}", m.text),
+        Level::Note => eprintln!("shrm: note: {}", m.text),
+        Level::Warning => eprintln!("shrm: warning: {}", m.text),
     };
-    shrm.source = source;
-    if !a.reference {
-        shrm.estimated_error = Some(choice.estimate.total());
-        shrm.lmax = choice.lmax;
-    }
-    write_output(Some(&a.output), &shrm.to_bytes())
+    let plan = plan_shrm_build(&opts, light, &name, &name, &Silent)?;
+    plan.messages.iter().for_each(say);
+    let built = plan.build(&Silent)?;
+    say(&built.summary);
+    write_output(Some(&a.output), &built.shrm.to_bytes())
 }
 
 fn read_shrm(p: &Path) -> Result<Shrm> {
@@ -352,11 +263,7 @@ fn header_brdf(shrm: &Shrm, path: &Path) -> Result<Brdf> {
 
 fn reference_env(map_path: &Path, layout: Option<&str>, env_size: Option<usize>) -> Result<Environment> {
     let m = load_map(map_path, layout)?;
-    let m = match env_size {
-        Some(n) => resample(&m, Layout::LatLong, 2 * n, n, 4).map_err(|e| anyhow!("{}: {e}", map_path.display()))?,
-        None => m,
-    };
-    Ok(Environment::from_envmap(&m))
+    Ok(reference_environment(&m, env_size, &map_path.display().to_string())?)
 }
 
 fn run_eval(a: EvalArgs) -> Result<()> {

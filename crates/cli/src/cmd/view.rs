@@ -1,7 +1,8 @@
 //! `shlight view`: the WebGL2 viewer. Builds the scene (bakes what is missing, projects the
 //! light, fits CPCA, builds a reflection map) with the library crates, then serves it with the
 //! embedded viewer on 127.0.0.1 or writes it as a static folder.
-use crate::cmd::render::{load_light, shrm_from_choice, shrm_orders, DEFAULT_BRDF};
+use crate::cmd::render::{load_light, DEFAULT_BRDF};
+use shlight_render::job::{shrm_from_choice, shrm_orders};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::json;
 use shlight_geometry::{Backend, LoadOptions, Mesh};
@@ -308,7 +309,7 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
     let env = load_light(&o.light, o.layout.as_deref(), o.sanitize, None)?;
     // One projection serves both: the reflection map's order choice needs the light to lmax 32,
     // whose first bands are the viewer's lmax-8 light.
-    let shrm_orders_probe = brdf.as_ref().map(|b| shrm_orders(&env, &o.light, b, None)).transpose()?;
+    let shrm_orders_probe = brdf.as_ref().map(|b| shrm_orders(&env, &o.light.display().to_string(), b, None)).transpose()?;
     let light8 = match &shrm_orders_probe {
         Some((_, probe)) => probe.with_lmax(VIEW_MAX_LMAX).map_err(|e| anyhow!("{e}"))?,
         None => env.coeffs(VIEW_MAX_LMAX).map_err(|e| anyhow!("{}: {e}", o.light.display()))?,
