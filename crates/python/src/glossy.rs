@@ -1,6 +1,7 @@
 //! SH reflection maps for glossy BRDFs (Ramamoorthi & Hanrahan 2002): `shrm_build`, the `Shrm`
 //! object (.shrm load/save, properties, `eval`, `brute_force`) and `shrm_eval`, as
-//! `shlight shrm build / eval` (crates/cli/src/cmd/shrm.rs) run them.
+//! `shlight shrm build / eval` (crates/cli/src/cmd/shrm.rs) run them; a build is
+//! `shlight_render::shrm_build`, the CLI's.
 use crate::arrays::{self, Floats};
 use crate::call::{run_long, run_short};
 use crate::errors::{read_file, value_error, write_file_atomic, Error, Result};
@@ -11,19 +12,16 @@ use pyo3::exceptions::{PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict};
 use rayon::prelude::*;
-use shlight_glossy::brdf_sh::{choose_orders, coefficients, map_bytes, OrderChoice, Spectrum};
-use shlight_glossy::reference::{brute_force_many, reference_maps, Environment};
-use shlight_glossy::shrm::{build, Shrm as RShrm};
+use shlight_glossy::brdf_sh::OrderChoice;
+use shlight_glossy::reference::{brute_force_many, Environment};
+use shlight_glossy::shrm::Shrm as RShrm;
 use shlight_glossy::Brdf;
-use shlight_maps::convert::resample;
-use shlight_maps::{project, EnvMap, Layout, ProjectOptions};
-use shlight_sh::rotation::{Mat3, ShRotation};
-use shlight_sh::ShCoeffs;
+use shlight_maps::{EnvMap, Layout};
+use shlight_render::shrm_build::{plan_shrm_build, reference_environment, Level, ShrmBuildOptions, ShrmLight};
+use shlight_render::spelling::Spelling;
+use shlight_sh::rotation::Mat3;
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
-
-/// The degree the lighting's spectrum is measured to before the orders are chosen (the CLI's).
-const SPECTRUM_LMAX: usize = 32;
 
 fn err(msg: impl std::fmt::Display) -> Error {
     Error(PyValueError::new_err(msg.to_string()))
@@ -111,11 +109,7 @@ fn load_map(path: &Path, layout: Option<&str>) -> Result<EnvMap> {
 
 fn reference_env(map: &Path, layout: Option<&str>, env_size: Option<usize>) -> Result<Environment> {
     let m = load_map(map, layout)?;
-    let m = match env_size {
-        Some(n) => resample(&m, Layout::LatLong, 2 * n, n, 4).map_err(|e| err(format!("{}: {e}", map.display())))?,
-        None => m,
-    };
-    Ok(Environment::from_envmap(&m))
+    Ok(reference_environment(&m, env_size, &map.display().to_string())?)
 }
 
 #[pymethods]
@@ -278,14 +272,6 @@ impl Shrm {
     }
 }
 
-/// What the lighting of a build is.
-enum Input {
-    Map(PathBuf),
-    /// A coefficient file.
-    File(PathBuf),
-    Array(ShCoeffs),
-}
-
 /// shrm_build(light, brdf, *, lmax=None, view_lmax=None, size=None, rotation=None,
 ///            epsilon=0.02, max_mib=256.0, reference=False, reference_env=None,
 ///            reference_view_extra=6, layout=None, progress=None, threads=None)
@@ -328,128 +314,48 @@ fn shrm_build(
     threads: Option<usize>,
 ) -> PyResult<Shrm> {
     let brdf = Brdf::parse(brdf).map_err(|e| PyValueError::new_err(format!("brdf: {e}")))?;
-    if !(epsilon > 0.0 && epsilon < 1.0) {
-        return Err(PyValueError::new_err(format!("epsilon {epsilon} must lie in (0, 1)")));
-    }
-    if !(max_mib.is_finite() && max_mib > 0.0) {
-        return Err(PyValueError::new_err(format!("max_mib {max_mib} must be a positive number")));
-    }
-    let (input, source) = if is_path(light) {
-        let p: PathBuf = light.extract()?;
-        let s = p.display().to_string();
-        let is_json = p.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("json"));
-        (if is_json { Input::File(p) } else { Input::Map(p) }, s)
-    } else {
-        (Input::Array(crate::sh::coeffs_from(light, "light")?.0), String::new())
-    };
-    if reference && !matches!(input, Input::Map(_)) {
-        return Err(PyValueError::new_err(format!(
-            "{}: reference=True needs an environment map (brute force runs over its texels), not coefficients",
-            if source.is_empty() { "light" } else { &source }
-        )));
-    }
-    if reference_env.is_some() && !reference {
-        return Err(PyValueError::new_err("reference_env is for reference=True"));
-    }
     let rotation: Option<Mat3> = rotation_from(rotation, "rotation")?;
-    if rotation.is_some() && reference {
-        return Err(PyValueError::new_err("rotation is not supported with reference=True (rotate the map itself first)"));
-    }
-    if let Some(n) = size {
-        if !(2..=4096).contains(&n) {
-            return Err(PyValueError::new_err(format!("size {n} is out of range (2..=4096 grid steps)")));
-        }
-    }
+    let path: Option<PathBuf> = if is_path(light) { Some(light.extract()?) } else { None };
+    let source = path.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
+    let name = if source.is_empty() { "light" } else { source.as_str() };
+    let is_json = |p: &Path| p.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let opts = ShrmBuildOptions {
+        brdf,
+        lmax,
+        view_lmax,
+        size,
+        rotation,
+        epsilon,
+        max_mib,
+        reference,
+        reference_env,
+        reference_view_extra,
+        strict_budget: true,
+        spelling: Spelling::Python,
+    };
+    opts.check(path.as_deref().is_some_and(|p| !is_json(p)), name).map_err(value_error)?;
+    let array = match &path {
+        None => Some(crate::sh::coeffs_from(light, "light")?.0),
+        Some(_) => None,
+    };
     if let Some(l) = layout {
         l.parse::<Layout>().map_err(|e| PyValueError::new_err(format!("layout: {e}")))?;
     }
-    let given = [lmax.is_some(), view_lmax.is_some(), size.is_some()];
-    let (shrm, choice, warnings) = run_long(py, progress, threads, |ticker| {
-        let mut warnings = Vec::new();
-        let rotate = |c: ShCoeffs| -> Result<ShCoeffs> {
-            match &rotation {
-                Some(r) => Ok(ShRotation::from_matrix(c.lmax(), r)?.apply(&c)?),
-                None => Ok(c),
-            }
-        };
-        let proj = |m: &EnvMap, l: usize, path: &Path| -> Result<ShCoeffs> {
-            ticker.start("projection", shlight_maps::project::progress_total(m) as u64);
-            let tick = |n: usize| ticker.add(n as u64);
-            project(m, &ProjectOptions { progress: Some(&tick), ..ProjectOptions::new(l) }).map_err(|e| err(format!("{}: {e}", path.display())))
-        };
-        let (map, light_probe, light_path) = match &input {
-            Input::File(p) => {
+    let (shrm, choice, given, warnings) = run_long(py, progress, threads, |ticker| {
+        let light = match (&path, array) {
+            (_, Some(c)) => ShrmLight::Coeffs { coeffs: c, quantity: "radiance".into() },
+            (Some(p), None) if is_json(p) => {
                 let f = read_coeffs_file(p)?;
-                if f.quantity != "radiance" {
-                    return Err(err(format!("{}: holds \"{}\", but a reflection map filters radiance", p.display(), f.quantity)));
-                }
-                (None, rotate(f.coeffs)?, Some(p.as_path()))
+                ShrmLight::Coeffs { coeffs: f.coeffs, quantity: f.quantity }
             }
-            Input::Array(c) => (None, rotate(c.clone())?, None),
-            Input::Map(p) => {
-                let m = load_map(p, layout)?;
-                let c = proj(&m, SPECTRUM_LMAX, p)?;
-                (Some((m, p)), rotate(c)?, Some(p.as_path()))
-            }
+            (Some(p), None) => ShrmLight::Map(load_map(p, layout)?),
+            (None, None) => return Err(err("internal: a build without a light")),
         };
-        let spectrum = Spectrum::of(&light_probe);
-        let choice = choose_orders(&brdf, epsilon, lmax, view_lmax, size, &spectrum, (max_mib * 1024.0 * 1024.0) as u64)
-            .map_err(|e| err(format!("{}: {e}", brdf.canonical())))?;
-        // Explicit orders are held to max_mib too (the CLI does not check them; an oversized
-        // map would exhaust memory and abort the interpreter).
-        let bytes = map_bytes(choice.view_lmax, choice.size);
-        if bytes as f64 > max_mib * 1024.0 * 1024.0 {
-            return Err(err(format!(
-                "a map of P_B = {} on a {}×{} grid needs {:.1} MiB, more than max_mib {max_mib} (raise max_mib to build it)",
-                choice.view_lmax,
-                choice.size + 1,
-                2 * choice.size,
-                bytes as f64 / (1024.0 * 1024.0)
-            )));
-        }
-        if !choice.meets_target && !given.iter().any(|g| *g) {
-            warnings.push(format!(
-                "shrm: the estimate {:.4} does not meet epsilon {epsilon} within the limits (P_B ≤ 16, P_L ≤ 160, max_mib {max_mib}); this is the smallest map within 10% of the smallest estimate that fits",
-                choice.estimate.total()
-            ));
-        }
-        ticker.start("build", 1);
-        let mut shrm = if reference {
-            let (m, p) = map.as_ref().expect("checked: a map");
-            let env_map = match reference_env {
-                Some(n) => resample(m, Layout::LatLong, 2 * n, n, 4).map_err(|e| err(format!("{}: {e}", p.display())))?,
-                None => m.clone(),
-            };
-            let env = Environment::from_envmap(&env_map);
-            reference_maps(&brdf, &env, choice.view_lmax, choice.size, reference_view_extra)?
-        } else {
-            let light = if choice.lmax > light_probe.lmax() {
-                match &map {
-                    Some((m, p)) => rotate(proj(m, choice.lmax, p)?)?,
-                    None => {
-                        warnings.push(format!(
-                            "shrm: {} has lmax {}, so bands {}..={} of the lighting are zero",
-                            light_path.map(|p| p.display().to_string()).unwrap_or_else(|| "light".into()),
-                            light_probe.lmax(),
-                            light_probe.lmax() + 1,
-                            choice.lmax
-                        ));
-                        light_probe.clone()
-                    }
-                }
-            } else {
-                light_probe.with_lmax(choice.lmax)?
-            };
-            let co = coefficients(&brdf, choice.lmax, choice.view_lmax)?;
-            build(&light, &brdf, &co, choice.lmax, choice.view_lmax, choice.size)?
-        };
-        ticker.add(1);
-        shrm.source = source.clone();
-        if !reference {
-            shrm.estimated_error = Some(choice.estimate.total());
-            shrm.lmax = choice.lmax;
-        }
-        Ok((shrm, choice, warnings))
+        let plan = plan_shrm_build(&opts, light, name, &source, ticker)?;
+        let warnings: Vec<String> = plan.messages.iter().filter(|m| m.level == Level::Warning).map(|m| format!("shrm: {}", m.text)).collect();
+        let (choice, given) = (plan.choice, plan.given);
+        let built = plan.build(ticker)?;
+        Ok((built.shrm, choice, given, warnings))
     })?;
     for w in warnings {
         let msg = CString::new(w).unwrap_or_default();

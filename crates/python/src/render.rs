@@ -1,12 +1,12 @@
 //! The CPU mesh renderer and image comparison: `render` (the modes of `shlight render`) and
 //! `compare` (`shlight compare`), as crates/cli/src/cmd/{render,compare}.rs run them.
 //!
-//! `render` composes the same library calls in the same order as the CLI's `run`, so a render
-//! with the same inputs is bit-identical to `shlight render … -o x.pfm` (the path tracer too:
-//! it is seeded and deterministic on any thread count).
+//! `render` reads its inputs and runs `shlight_render::job::render_job`, the job the CLI runs,
+//! so a render with the same inputs is bit-identical to `shlight render … -o x.pfm` (the path
+//! tracer too: it is seeded and deterministic on any thread count).
 use crate::arrays;
 use numpy::prelude::*;
-use crate::call::{run_long, run_short, Ticker};
+use crate::call::{run_long, run_short};
 use crate::errors::{io_error, read_file, value_error, Error, Result};
 use crate::glossy::{shrm_from, Shrm};
 use crate::mesh::{backend_from, Mesh};
@@ -16,33 +16,20 @@ use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use shlight_geometry::{Hit, LoadOptions, Mesh as RMesh, Ray, RayTracer};
-use shlight_glossy::brdf_sh::{choose_orders, coefficients, OrderChoice, Spectrum, DEFAULT_MAX_BYTES};
-use shlight_glossy::shrm::{build as build_shrm, Shrm as RShrm};
-use shlight_glossy::Brdf;
 use shlight_maps::{EnvMap, Image, Layout};
 use shlight_render::compare::{auto_range, compare as compare_images, heat_map, Mask};
-use shlight_render::environment::{rotate_coeffs, to_rgb, Environment};
-use shlight_render::figures::{auto_exposure, diffuse_sh};
-use shlight_render::mesh::{trace_primary, HitBuffer, Scene, VertexAlbedo};
-use shlight_render::pathtrace::{path_trace_cancellable, PathOptions, PathStats, Sampling};
+use shlight_render::environment::Environment;
+use shlight_render::job::{check_transfer_mesh, light_from_coeffs, parse_sampling, render_job, scene_albedo, AlbedoError, Background, Hooks, JobError, RenderInputs, RenderMode, RenderRequest};
+use shlight_render::mesh::{Scene, VertexAlbedo};
 use shlight_render::perspective::{parse_camera, PerspectiveCamera};
-use shlight_render::prt::{render_diffuse, render_glossy};
+use shlight_render::spelling::Spelling;
 use shlight_sh::rotation::Mat3;
 use shlight_sh::ShCoeffs;
-use shlight_transfer::export::check_mesh;
 use shlight_transfer::format::FLAG_WELDED;
-use shlight_transfer::{bake, Albedo, BakeOptions, Mode, PrtFile};
+use shlight_transfer::{Albedo, PrtFile};
 use std::ffi::CString;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::path::PathBuf;
 use std::sync::Arc;
-
-/// The BRDF of mode "shrm" without brdf= or shrm= (the CLI's).
-const DEFAULT_BRDF: &str = "phong:s=32";
-/// The estimated error the reflection map's orders are chosen for (the CLI's).
-const SHRM_EPSILON: f64 = 0.02;
-/// The degree of the light's spectrum the order choice looks at (the CLI's).
-const SHRM_SPECTRUM_LMAX: usize = 32;
 
 fn err(msg: impl std::fmt::Display) -> Error {
     Error(PyValueError::new_err(msg.to_string()))
@@ -65,48 +52,6 @@ impl RayTracer for Shared {
     fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         self.0.closest_hit(rays, out)
     }
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum RenderMode {
-    Irradiance,
-    Unshadowed,
-    Shadowed,
-    Interreflected,
-    Glossy,
-    Reference,
-    Shrm,
-}
-
-impl RenderMode {
-    const ALL: [RenderMode; 7] =
-        [RenderMode::Irradiance, RenderMode::Unshadowed, RenderMode::Shadowed, RenderMode::Interreflected, RenderMode::Glossy, RenderMode::Reference, RenderMode::Shrm];
-    fn name(self) -> &'static str {
-        match self {
-            RenderMode::Irradiance => "irradiance",
-            RenderMode::Unshadowed => "unshadowed",
-            RenderMode::Shadowed => "shadowed",
-            RenderMode::Interreflected => "interreflected",
-            RenderMode::Glossy => "glossy",
-            RenderMode::Reference => "reference",
-            RenderMode::Shrm => "shrm",
-        }
-    }
-    fn parse(s: &str) -> PyResult<RenderMode> {
-        Self::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| {
-            PyValueError::new_err(format!("mode '{s}': expected one of {}", Self::ALL.map(|m| m.name()).join(", ")))
-        })
-    }
-    fn uses_prt(self) -> bool {
-        matches!(self, RenderMode::Unshadowed | RenderMode::Shadowed | RenderMode::Interreflected | RenderMode::Glossy)
-    }
-}
-
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Background {
-    Env,
-    Sh,
-    Black,
 }
 
 /// Image size from N, (W, H) or "WxH"/"N" (as `--size`).
@@ -151,23 +96,23 @@ fn camera_from(obj: &Bound<'_, PyAny>, w: usize, h: usize) -> PyResult<Perspecti
 
 /// Albedo: None (the mesh's vertex colours, else 1), one value or three in [0, 1].
 fn albedo_from(obj: Option<&Bound<'_, PyAny>>, mesh: &RMesh) -> PyResult<(Albedo, VertexAlbedo)> {
-    match obj.filter(|o| !o.is_none()) {
+    let obj = obj.filter(|o| !o.is_none());
+    let count = |o: &Bound<'_, PyAny>| PyValueError::new_err(format!("albedo: give one value or r, g, b, got {}", arrays::describe(o)));
+    let values = match obj {
         Some(o) => {
             let (v, shape) = arrays::small_f64(o, "albedo")?;
-            if shape.len() > 1 || !(v.len() == 1 || v.len() == 3) {
-                return Err(PyValueError::new_err(format!("albedo: give one value or r, g, b, got {}", arrays::describe(o))));
+            if shape.len() > 1 {
+                return Err(count(o));
             }
-            if let Some(a) = v.iter().find(|a| !(0.0..=1.0).contains(*a)) {
-                return Err(PyValueError::new_err(format!("albedo: {a} is outside [0, 1]")));
-            }
-            let rgb = if v.len() == 1 { [v[0] as f32; 3] } else { [v[0] as f32, v[1] as f32, v[2] as f32] };
-            Ok((Albedo::Constant(v.iter().map(|&x| x as f32).collect()), VertexAlbedo::Constant(rgb)))
+            Some(v)
         }
-        None => match &mesh.albedo {
-            Some(a) => Ok((Albedo::Mesh, VertexAlbedo::PerVertex(a.clone()))),
-            None => Ok((Albedo::Constant(vec![1.0]), VertexAlbedo::Constant([1.0; 3]))),
-        },
-    }
+        None => None,
+    };
+    scene_albedo(values.as_deref(), mesh).map_err(|e| match (e, obj) {
+        (AlbedoError::OutOfRange(a), _) => PyValueError::new_err(format!("albedo: {a} is outside [0, 1]")),
+        // A count error comes with values, so with the object they came from.
+        (AlbedoError::Count(n), o) => o.map_or_else(|| PyValueError::new_err(format!("albedo: {n} values")), count),
+    })
 }
 
 /// The light of a render: a map path, a coefficient .json path, or radiance coefficients.
@@ -196,19 +141,12 @@ impl LightInput {
 
 /// The CLI's `load_light` (+ its map loader with sanitizing); warnings are collected.
 fn load_light(input: &LightInput, layout: Option<&str>, sanitize: bool, rotation: Option<&Mat3>, warnings: &mut Vec<String>) -> Result<Environment> {
-    let rgb = |c: &ShCoeffs, name: &str| -> Result<Environment> {
-        let c = to_rgb(c).map_err(|e| err(format!("{name}: {e}")))?;
-        Ok(Environment::Sh(rotate_coeffs(&c, rotation).map_err(|e| err(format!("{name}: {e}")))?))
-    };
     match input {
         LightInput::File(p) => {
             let f = read_coeffs_file(p)?;
-            if f.quantity != "radiance" {
-                return Err(err(format!("{}: holds \"{}\", but a mesh is lit by radiance coefficients", p.display(), f.quantity)));
-            }
-            rgb(&f.coeffs, &p.display().to_string())
+            Ok(light_from_coeffs(&f.quantity, &f.coeffs, &p.display().to_string(), rotation)?)
         }
-        LightInput::Coeffs(c) => rgb(c, "light"),
+        LightInput::Coeffs(c) => Ok(light_from_coeffs("radiance", c, "light", rotation)?),
         LightInput::Map(p) => {
             if !p.exists() && !p.to_string_lossy().contains("{face}") {
                 return Err(Error(io_error(std::io::ErrorKind::NotFound, format!("{}: no such light file", p.display()))));
@@ -222,225 +160,6 @@ fn load_light(input: &LightInput, layout: Option<&str>, sanitize: bool, rotation
             Ok(Environment::Map { map, rotation: rotation.copied() })
         }
     }
-}
-
-fn transpose(r: &Mat3) -> Mat3 {
-    [0, 1, 2].map(|i| [0, 1, 2].map(|j| r[j][i]))
-}
-
-/// What came out of a render besides the image.
-struct Outcome {
-    img: Image,
-    hits: HitBuffer,
-    exposure: f32,
-    camera: String,
-    light_lmax: usize,
-    baked: Option<PrtFile>,
-    built_shrm: Option<(RShrm, OrderChoice)>,
-    path_stats: Option<PathStats>,
-    warnings: Vec<String>,
-}
-
-/// Every argument of `render`, checked with the GIL held.
-struct Job {
-    mode: RenderMode,
-    w: usize,
-    h: usize,
-    camera: Option<PerspectiveCamera>,
-    rotation: Option<Mat3>,
-    background: Background,
-    lmax: Option<usize>,
-    samples: usize,
-    bounces: Option<usize>,
-    seed: u64,
-    spp: Option<usize>,
-    sampling: Option<Sampling>,
-    light_lmax: Option<usize>,
-    phong: f64,
-    kd: f32,
-    ks: f32,
-    brdf: Option<Brdf>,
-    prt: Option<PrtFile>,
-    prt_name: String,
-    light: LightInput,
-    layout: Option<String>,
-    sanitize: bool,
-}
-
-/// The CLI's `run` after its checks, from the loaded mesh on (see crates/cli/src/cmd/render.rs).
-fn run_job(py_shrm: Option<&RShrm>, job: &Job, mesh: &Mesh, mesh_name: &str, albedo_opt: (Albedo, VertexAlbedo), backend: shlight_geometry::Backend, ticker: &Ticker) -> Result<Outcome> {
-    let mut warnings = Vec::new();
-    let mode = job.mode;
-    let (bake_albedo, albedo) = albedo_opt;
-    if let Some(p) = &job.prt {
-        check_mesh(&mesh.inner, &p.header).map_err(|e| err(format!("{mesh_name} does not match {}: {e}", job.prt_name)))?;
-    }
-    let env = load_light(&job.light, job.layout.as_deref(), job.sanitize, job.rotation.as_ref(), &mut warnings)?;
-    ticker.start("ray tracer", 1);
-    let tracer = mesh.tracer(backend)?;
-    let inner: RMesh = (*mesh.inner).clone();
-    let ray_offset = inner.bounds().ray_offset();
-    let scene = Scene { mesh: inner, tracer: Box::new(Shared(tracer)), ray_offset };
-    let camera = match job.camera {
-        Some(c) => c,
-        None => PerspectiveCamera::framing(&scene.mesh.bounds(), job.w, job.h).map_err(|e| err(format!("{mesh_name}: {e}")))?,
-    };
-    let light_name = job.light.name();
-    let prt_lmax = job.prt.as_ref().map(|p| p.header.lmax as usize).unwrap_or(job.lmax.unwrap_or(if mode == RenderMode::Glossy { 6 } else { 4 }));
-    let (shrm_choice, spectrum_probe) = match &job.brdf {
-        Some(b) => {
-            ticker.start("projection", 1);
-            let probe = env.coeffs(SHRM_SPECTRUM_LMAX).map_err(|e| err(format!("{light_name}: {e}")))?;
-            let c = choose_orders(b, SHRM_EPSILON, job.lmax, None, None, &Spectrum::of(&probe), DEFAULT_MAX_BYTES).map_err(|e| err(format!("{}: {e}", b.canonical())))?;
-            (Some(c), Some(probe))
-        }
-        None => (None, None),
-    };
-    let light_lmax = match mode {
-        RenderMode::Irradiance => job.lmax.unwrap_or(2),
-        RenderMode::Shrm => shrm_choice.as_ref().map(|c| c.lmax).unwrap_or(0),
-        RenderMode::Reference => job.light_lmax.unwrap_or(0),
-        _ => prt_lmax,
-    };
-    let bg_lmax = if mode == RenderMode::Reference && job.light_lmax.is_none() { env.lmax().unwrap_or(8) } else { light_lmax };
-    let need = if job.background == Background::Sh { light_lmax.max(bg_lmax) } else { light_lmax };
-    if need > shlight_sh::MAX_LMAX {
-        return Err(err(format!("lmax {need} is out of range (supported: 0..={})", shlight_sh::MAX_LMAX)));
-    }
-    ticker.start("projection", 1);
-    let base = match spectrum_probe {
-        Some(p) if p.lmax() >= need => p.with_lmax(need)?,
-        _ => env.coeffs(need).map_err(|e| err(format!("{light_name}: {e}")))?,
-    };
-    let exposure = auto_exposure(&base);
-    ticker.start("primary rays", 1);
-    let hits = trace_primary(&scene, &camera);
-    let mut baked = None;
-    let mut built_shrm = None;
-    let mut path_stats = None;
-    let mut img = match mode {
-        RenderMode::Irradiance => {
-            let c = base.with_lmax(light_lmax)?;
-            let mut img = diffuse_sh(&hits.gbuffer(), &c, light_lmax, 1.0)?;
-            hits.apply_albedo(&mut img, &scene.mesh, &albedo);
-            img
-        }
-        RenderMode::Shrm => {
-            ticker.start("reflection map", 1);
-            let built;
-            let map: &RShrm = match (py_shrm, &job.brdf, &shrm_choice) {
-                (Some(m), _, _) => m,
-                (None, Some(b), Some(c)) => {
-                    // Built from the unrotated light: the rotation is applied at look-up (below).
-                    let unrotated = match &job.rotation {
-                        Some(r) => rotate_coeffs(&base, Some(&transpose(r)))?,
-                        None => base.clone(),
-                    };
-                    let co = coefficients(b, c.lmax, c.view_lmax)?;
-                    built = build_shrm(&unrotated.with_lmax(c.lmax)?, b, &co, c.lmax, c.view_lmax, c.size)?;
-                    &built
-                }
-                _ => return Err(err("internal: mode shrm without a BRDF or a map")),
-            };
-            // The environment turned by R seen at (n, v) is the unturned one seen at (Rᵀn, Rᵀv).
-            let back = |d: [f64; 3]| match &job.rotation {
-                Some(r) => [0, 1, 2].map(|k| r[0][k] * d[0] + r[1][k] * d[1] + r[2][k] * d[2]),
-                None => d,
-            };
-            let img = hits.gbuffer().shade(|p| map.shade(back(p.normal), back(p.view)))?;
-            if py_shrm.is_none() {
-                if let Some(c) = &shrm_choice {
-                    built_shrm = Some((map.clone(), *c));
-                }
-            }
-            img
-        }
-        RenderMode::Reference => {
-            let bounces = job.bounces.unwrap_or(2);
-            let spp = job.spp.unwrap_or(64);
-            let pt_env = match job.light_lmax {
-                Some(l) => Environment::Sh(base.with_lmax(l)?),
-                None => env.clone(),
-            };
-            let auto = if matches!(pt_env, Environment::Sh(_)) { Sampling::Cosine } else { Sampling::Mis };
-            let o = PathOptions { spp, bounces, seed: job.seed, sampling: job.sampling.unwrap_or(auto) };
-            let front = hits.hits.iter().filter(|h| h.is_some_and(|h| h.front)).count();
-            ticker.start("path tracing", front as u64);
-            let seen = AtomicUsize::new(0);
-            let progress = |done: usize, _total: usize| {
-                let prev = seen.fetch_max(done, Ordering::Relaxed);
-                if done > prev {
-                    ticker.add((done - prev) as u64);
-                }
-            };
-            let (img, st) = path_trace_cancellable(&scene, &hits, &pt_env, &albedo, &o, &progress, &|| ticker.is_cancelled())?;
-            path_stats = Some(st);
-            img
-        }
-        _ => {
-            let prt = match &job.prt {
-                Some(p) => {
-                    let want = match mode {
-                        RenderMode::Unshadowed => Mode::Unshadowed,
-                        RenderMode::Shadowed => Mode::Shadowed,
-                        _ => Mode::Interreflected,
-                    };
-                    if mode == RenderMode::Glossy {
-                        if p.header.glossy_channels == 0 {
-                            return Err(err(format!("{}: has no glossy matrices (bake with glossy=True) for mode 'glossy'", job.prt_name)));
-                        }
-                    } else if p.header.mode != want {
-                        return Err(err(format!("{}: holds {} transfer, but mode is '{}'", job.prt_name, p.header.mode.name(), mode.name())));
-                    }
-                    if job.lmax.is_some_and(|l| l != p.header.lmax as usize) {
-                        return Err(err(format!("lmax {} differs from the transfer's lmax {}", job.lmax.unwrap_or(0), p.header.lmax)));
-                    }
-                    p
-                }
-                None => {
-                    let glossy = mode == RenderMode::Glossy;
-                    let (bmode, bounces) = match mode {
-                        RenderMode::Unshadowed => (Mode::Unshadowed, 0),
-                        RenderMode::Shadowed | RenderMode::Glossy => (Mode::Shadowed, 0),
-                        _ => (Mode::Interreflected, job.bounces.unwrap_or(2)),
-                    };
-                    let o = BakeOptions {
-                        lmax: prt_lmax,
-                        mode: bmode,
-                        bounces,
-                        samples: job.samples,
-                        glossy,
-                        albedo: bake_albedo.clone(),
-                        seed: job.seed,
-                        welded: mesh.welded,
-                        ..Default::default()
-                    };
-                    let r = bake(&scene.mesh, scene.tracer.as_ref(), &o, ticker).map_err(|e| e.with_file(Path::new(mesh_name)))?;
-                    baked = Some(r.prt);
-                    baked.as_ref().expect("just set")
-                }
-            };
-            let lmax = prt.header.lmax as usize;
-            let light = base.with_lmax(lmax)?;
-            ticker.start("relight", 1);
-            if mode == RenderMode::Glossy {
-                render_glossy(&hits, &scene.mesh, prt, &light, job.phong, job.kd, job.ks)?
-            } else {
-                render_diffuse(&hits, &scene.mesh, prt, &light)?
-            }
-        }
-    };
-    // Background (the CLI's fill_background).
-    let sh = base.with_lmax(bg_lmax.min(base.lmax()))?;
-    match job.background {
-        Background::Black => {}
-        Background::Env => hits.fill_background(&mut img, |d| env.radiance(d)),
-        Background::Sh => {
-            let e = Environment::Sh(sh);
-            hits.fill_background(&mut img, |d| e.radiance(d));
-        }
-    }
-    Ok(Outcome { img, hits, exposure, camera: camera.spec(), light_lmax, baked, built_shrm, path_stats, warnings })
 }
 
 fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny>> {
@@ -529,56 +248,37 @@ fn render<'py>(
     };
     let camera = camera.filter(|c| !c.is_none()).map(|c| camera_from(c, w, h)).transpose()?;
     let rotation = rotation_from(rotate_light, "rotate_light")?;
-    let mode = RenderMode::parse(mode)?;
+    let mode = RenderMode::parse(mode).map_err(value_error)?;
+    let sampling = sampling.map(parse_sampling).transpose().map_err(value_error)?;
+    let background = Background::parse(background).map_err(value_error)?;
     let shrm = shrm.filter(|s| !s.is_none());
     let prt = prt.filter(|s| !s.is_none());
-    if !mode.uses_prt() && prt.is_some() {
-        return Err(PyValueError::new_err(format!("prt is for the PRT modes (unshadowed, shadowed, interreflected, glossy), not {}", mode.name())));
-    }
-    if mode != RenderMode::Reference && (spp.is_some() || light_lmax.is_some() || sampling.is_some()) {
-        return Err(PyValueError::new_err("spp, sampling and light_lmax are for mode 'reference'"));
-    }
-    if mode != RenderMode::Glossy && (phong.is_some() || kd.is_some() || ks.is_some()) {
-        return Err(PyValueError::new_err("phong, kd and ks are for mode 'glossy'"));
-    }
-    if mode != RenderMode::Shrm && (brdf.is_some() || shrm.is_some()) {
-        return Err(PyValueError::new_err("brdf and shrm are for mode 'shrm'"));
-    }
-    if brdf.is_some() && shrm.is_some() {
-        return Err(PyValueError::new_err("give brdf (build a reflection map) or shrm (use a built one), not both"));
-    }
-    let brdf = match brdf {
-        Some(b) => Some(Brdf::parse(b).map_err(|e| PyValueError::new_err(format!("brdf: {e}")))?),
-        None if mode == RenderMode::Shrm && shrm.is_none() => Some(Brdf::parse(DEFAULT_BRDF).map_err(value_error)?),
-        None => None,
+    let req = RenderRequest {
+        mode,
+        width: w,
+        height: h,
+        camera,
+        rotation,
+        background,
+        lmax,
+        samples,
+        bounces,
+        seed,
+        spp,
+        sampling,
+        light_lmax,
+        phong,
+        kd,
+        ks,
+        brdf: brdf.map(str::to_string),
+        with_shrm: shrm.is_some(),
+        with_prt: prt.is_some(),
+        save_prt: false,
+        spelling: Spelling::Python,
     };
-    if matches!(mode, RenderMode::Irradiance | RenderMode::Unshadowed | RenderMode::Shadowed | RenderMode::Glossy | RenderMode::Shrm) && bounces.is_some() {
-        return Err(PyValueError::new_err("bounces is for mode 'interreflected' and mode 'reference'"));
-    }
+    let brdf = req.check_modes().map_err(value_error)?;
     let backend = backend_from(backend)?;
-    if spp == Some(0) {
-        return Err(PyValueError::new_err("spp must be at least 1"));
-    }
-    let sampling = match sampling {
-        None => None,
-        Some("mis") => Some(Sampling::Mis),
-        Some("cosine") => Some(Sampling::Cosine),
-        Some(s) => return Err(PyValueError::new_err(format!("sampling '{s}': expected 'mis' or 'cosine'"))),
-    };
-    let background = match background {
-        "env" => Background::Env,
-        "sh" => Background::Sh,
-        "black" => Background::Black,
-        b => return Err(PyValueError::new_err(format!("background '{b}': expected 'env', 'sh' or 'black'"))),
-    };
-    let phong = phong.unwrap_or(16.0);
-    if !(phong.is_finite() && phong >= 0.0) {
-        return Err(PyValueError::new_err(format!("phong {phong} must be a finite number ≥ 0")));
-    }
-    let (kd, ks) = (kd.unwrap_or(0.0), ks.unwrap_or(1.0));
-    if !(kd.is_finite() && ks.is_finite()) {
-        return Err(PyValueError::new_err("kd and ks must be finite"));
-    }
+    req.check_values().map_err(value_error)?;
     if let Some(l) = &layout {
         l.parse::<Layout>().map_err(|e| PyValueError::new_err(format!("layout: {e}")))?;
     }
@@ -622,52 +322,56 @@ fn render<'py>(
     let shrm_obj = shrm.map(shrm_from).transpose()?;
     let m = mesh_obj.get();
     let mesh_name = m.name();
-    let albedo_opt = albedo_from(albedo, &m.inner)?;
-    let job = Job {
-        mode,
-        w,
-        h,
-        camera,
-        rotation,
-        background,
-        lmax,
-        samples,
-        bounces,
-        seed,
-        spp,
-        sampling,
-        light_lmax,
-        phong,
-        kd,
-        ks,
-        brdf,
-        prt: prt_file,
-        prt_name,
-        light: LightInput::from(light)?,
-        layout,
-        sanitize,
-    };
+    let albedo = albedo_from(albedo, &m.inner)?;
+    let light = LightInput::from(light)?;
     let py_shrm = shrm_obj.as_ref().map(|s| &s.get().inner);
-    let out = run_long(py, progress, threads, |ticker| run_job(py_shrm, &job, m, &mesh_name, albedo_opt, backend, ticker))?;
-    for w in &out.warnings {
+    let (out, warnings) = run_long(py, progress, threads, |ticker| {
+        let mut warnings = Vec::new();
+        if let Some(p) = &prt_file {
+            check_transfer_mesh(&m.inner, &mesh_name, p, &prt_name)?;
+        }
+        let env = load_light(&light, layout.as_deref(), sanitize, rotation.as_ref(), &mut warnings)?;
+        ticker.start("ray tracer", 1);
+        let tracer = m.tracer(backend)?;
+        let inner: RMesh = (*m.inner).clone();
+        let ray_offset = inner.bounds().ray_offset();
+        let scene = Scene { mesh: inner, tracer: Box::new(Shared(tracer)), ray_offset };
+        let inputs = RenderInputs {
+            scene: &scene,
+            mesh_name: &mesh_name,
+            welded: m.welded,
+            env: &env,
+            light_name: &light.name(),
+            albedo: &albedo,
+            prt: prt_file.as_ref().map(|p| (p, prt_name.as_str())),
+            shrm: py_shrm,
+            brdf: brdf.as_ref(),
+        };
+        let out = render_job(&req, &inputs, &Hooks::new(ticker)).map_err(|e| match e {
+            JobError::Bake(e) => Error::from(e),
+            JobError::Render(e) => Error::from(e),
+        })?;
+        Ok((out, warnings))
+    })?;
+    for w in &warnings {
         let msg = CString::new(w.as_str()).unwrap_or_default();
         PyErr::warn(py, &py.get_type::<PyUserWarning>(), &msg, 1)?;
     }
-    let Outcome { img, hits, exposure, camera, light_lmax, baked, built_shrm, path_stats, .. } = out;
-    let image = image_to_numpy(py, img)?;
+    let image = image_to_numpy(py, out.image)?;
     if !return_info {
         return Ok(image);
     }
     let info = PyDict::new(py);
+    let hits = &out.hits;
     let cov: Vec<bool> = hits.hits.iter().map(|h| h.is_some()).collect();
     let cov = numpy::ndarray::Array2::from_shape_vec((hits.height, hits.width), cov).map_err(value_error)?;
     info.set_item("coverage", numpy::IntoPyArray::into_pyarray(cov, py))?;
-    info.set_item("exposure", exposure)?;
-    info.set_item("camera", camera)?;
-    info.set_item("light_lmax", light_lmax)?;
-    info.set_item("transfer", baked.map(|p| Bound::new(py, Transfer { prt: p, stats: None })).transpose()?)?;
-    info.set_item("shrm", built_shrm.map(|(s, c)| Bound::new(py, Shrm::built(s, c))).transpose()?)?;
-    match path_stats {
+    info.set_item("exposure", out.exposure)?;
+    info.set_item("camera", out.camera.spec())?;
+    info.set_item("light_lmax", out.light_lmax)?;
+    info.set_item("transfer", out.baked.map(|p| Bound::new(py, Transfer { prt: p, stats: None })).transpose()?)?;
+    info.set_item("shrm", out.built_shrm.map(|(s, c)| Bound::new(py, Shrm::built(s, c))).transpose()?)?;
+    match out.path_stats {
         Some(st) => {
             let d = PyDict::new(py);
             d.set_item("pixels", st.pixels)?;
