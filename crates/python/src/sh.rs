@@ -306,6 +306,7 @@ impl Rotation {
         coeffs_to(py, r, one_d)
     }
 
+    #[allow(clippy::type_complexity)]
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyAny>, usize))> {
         let py = slf.py();
         let r = slf.get();

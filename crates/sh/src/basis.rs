@@ -233,29 +233,13 @@ where
 
 /// Whether `(x, y, z)` is finite and of unit length within [`UNIT_TOLERANCE`] (NaN fails both
 /// comparisons; an infinite or overflowing coordinate makes the squared length infinite).
+/// Branch-free (`&`, not `&&`), so the evaluation loops fold it into a flag per call on the
+/// coordinates they have just loaded.
 #[inline(always)]
 fn unit_ok<T: Real>(x: T, y: T, z: T) -> bool {
     let tol = T::from_f64(UNIT_TOLERANCE);
     let e = x * x + y * y + z * z - T::ONE;
     (e <= tol) & (e >= -tol)
-}
-
-/// `(|d|² − 1)²`, summed over a block by the evaluation loops: if the sum is at most
-/// `UNIT_TOLERANCE²` (and so finite), every direction of the block passes [`unit_ok`]; otherwise
-/// (a NaN, an infinity, one bad direction, or many just inside the tolerance) the block is
-/// searched direction by direction. A plain add chain per block: no compare or mask per
-/// direction, which (vectorized by LLVM across the rows of a streaming block) measured +30% at
-/// lmax 2 in f64.
-#[inline(always)]
-fn unit_err2<T: Real>(x: T, y: T, z: T) -> T {
-    let e = x * x + y * y + z * z - T::ONE;
-    e * e
-}
-
-/// Whether a block whose [`unit_err2`] sum is `acc` certainly holds only good directions.
-#[inline(always)]
-fn block_ok<T: Real>(acc: T) -> bool {
-    acc <= T::from_f64(UNIT_TOLERANCE * UNIT_TOLERANCE)
 }
 
 /// The general recurrence; `out` must hold exactly `(lmax+1)²` values, `(x,y,z)` unit length.
@@ -535,7 +519,7 @@ fn eval_rows_scalar<T: HasTable, const B: usize, const CHECK: bool>(
 ) -> bool {
     let n = num_coeffs(lmax);
     debug_assert_eq!(out.len(), dirs.len() * n);
-    let mut acc = T::ZERO;
+    let mut ok = true;
     with_evaluator!(T, lmax, |f, N| {
         // A compile-time row length for the fast paths.
         let n = match N {
@@ -553,7 +537,7 @@ fn eval_rows_scalar<T: HasTable, const B: usize, const CHECK: bool>(
             for (d, o) in (&mut d_blocks).zip(&mut o_blocks) {
                 for (row, d) in rows.chunks_exact_mut(n).zip(d) {
                     if CHECK {
-                        acc += unit_err2(d[0], d[1], d[2]);
+                        ok &= unit_ok(d[0], d[1], d[2]);
                     }
                     f(d[0], d[1], d[2], row);
                 }
@@ -563,7 +547,7 @@ fn eval_rows_scalar<T: HasTable, const B: usize, const CHECK: bool>(
         }
         for (row, d) in rest.1.chunks_exact_mut(n).zip(rest.0) {
             if CHECK {
-                acc += unit_err2(d[0], d[1], d[2]);
+                ok &= unit_ok(d[0], d[1], d[2]);
             }
             f(d[0], d[1], d[2], row);
         }
@@ -571,7 +555,7 @@ fn eval_rows_scalar<T: HasTable, const B: usize, const CHECK: bool>(
             Streaming.finish();
         }
     });
-    !CHECK || block_ok(acc)
+    ok
 }
 
 /// Batch driver for one scalar type with `B` lanes: picks the store kind from the output size.
@@ -611,15 +595,21 @@ fn eval_rows_blocked<T: HasTable, const B: usize, S: Store, const CHECK: bool>(
     let (tmp, rows) = scratch[..2 * n].split_at_mut(n);
     let rows = Lanes::flatten_mut(rows);
     let t = T::table();
-    let mut acc = <Lanes<T, B> as Arith>::ZERO;
+    // Per lane: the largest | |d|² − 1 | (a select, which a NaN never wins) and the sum of
+    // |d|² − 1 (which a NaN turns to NaN); lane-wise SIMD, reduced once at the end.
+    let (mut worst, mut sum) = ([T::ZERO; B], [T::ZERO; B]);
     let mut run = |d: &[[T; 3]; B], o: &mut [T]| {
         // Gather the block's coordinates into lanes.
         let x = Lanes(std::array::from_fn(|j| d[j][0]));
         let y = Lanes(std::array::from_fn(|j| d[j][1]));
         let z = Lanes(std::array::from_fn(|j| d[j][2]));
         if CHECK {
-            let e = x * x + y * y + z * z - <Lanes<T, B> as Arith>::ONE;
-            acc = acc + e * e;
+            for j in 0..B {
+                let e = x.0[j] * x.0[j] + y.0[j] * y.0[j] + z.0[j] * z.0[j] - T::ONE;
+                let a = if e < T::ZERO { -e } else { e };
+                worst[j] = if a > worst[j] { a } else { worst[j] };
+                sum[j] += e;
+            }
         }
         eval_recurrence(t, lmax, x, y, z, tmp);
         st.put_block(tmp, o, n, rows);
@@ -638,7 +628,8 @@ fn eval_rows_blocked<T: HasTable, const B: usize, S: Store, const CHECK: bool>(
         run(&padded, o_blocks.into_remainder());
     }
     st.finish();
-    !CHECK || acc.0.iter().all(|&a| block_ok(a))
+    let tol = T::from_f64(UNIT_TOLERANCE);
+    !CHECK || (worst.iter().all(|&w| w <= tol) && sum.iter().all(|s| s.to_f64().is_finite()))
 }
 
 /// Evaluate the basis at many unit directions into a caller-owned row-major buffer of shape
@@ -711,14 +702,23 @@ fn bad_direction<T: Real>(row: usize, d: [T; 3]) -> ShError {
 }
 
 /// [`eval_basis_batch`] that also checks every direction: finite and unit length within
-/// [`UNIT_TOLERANCE`]. The check is fused into the evaluation loops: the coordinates each row's
-/// evaluation loads are tested there too (a few branch-free flops per direction, folded into a
-/// flag per block of 1024 directions, the blocks the parallel split uses), so it adds no pass
-/// over memory. (A separate scan of each block just before evaluating it, even while the block
-/// is in cache, measured +25–40% at lmax 2: the scan waits on the input's memory reads, which
-/// the evaluation otherwise overlaps with its stores; see [`unit_err2`] for the per-direction
-/// form.) The results are the same bits as
-/// [`eval_basis_batch`], with the same choice of stores ([`stream_min_bytes`]).
+/// [`UNIT_TOLERANCE`]. The check is fused into the evaluation loops, on the coordinates each
+/// row's evaluation loads anyway, so it adds no pass over memory: the per-direction paths
+/// (lmax ≤ 6) fold [`unit_ok`] into a flag, the blocked recurrence keeps a lane-wise maximum of
+/// `| |d|² − 1 |` and a lane-wise sum (NaN) per call, reduced once.
+///
+/// Cost, 1M directions, one thread, against [`eval_basis_batch`] (interleaved A/B runs on the
+/// 2-core development machine, which is noisy to ±5%): f32 +2–7% at lmax 2, 4 and 8; f64 about
+/// +30% at lmax 2 (the evaluation there is ~4 ns per direction and bound by µop throughput and
+/// stores, and the few extra µops per direction show), within noise at lmax 4 and 8. Variants
+/// measured and dropped: a separate scan of each 1024-direction block just before evaluating it
+/// (+25–40% at lmax 2: the scan waits on the input's memory reads, which the evaluation
+/// otherwise overlaps with its stores), an SSE2 scan after each block of rows, summed squared
+/// errors instead of the flag (+15–35%), and the lane-wise maximum/sum in the per-direction paths
+/// too (it also slowed the *unchecked* f32 path at lmax 4 by changing LLVM's code layout).
+///
+/// The results are the same bits as [`eval_basis_batch`], with the same choice of stores
+/// ([`stream_min_bytes`]).
 ///
 /// On a bad direction it returns [`ShError::InvalidArgument`] naming the **first** bad row (the
 /// lowest index, whatever the thread count) and its value; `out` is then partly written (the
@@ -894,8 +894,7 @@ mod tests {
                 }
             }
         }
-        // Whole blocks just inside the tolerance (their summed squared errors exceed the block
-        // filter's bound, so each is searched and found good): accepted, same values.
+        // Whole batches just inside the tolerance: accepted, same values.
         let near: Vec<[f64; 3]> = base.iter().map(|d| d.map(|x| x * (1.0009f64).sqrt())).collect();
         for lmax in [2, 9] {
             let n = num_coeffs(lmax);
