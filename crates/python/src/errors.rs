@@ -68,25 +68,25 @@ impl From<shlight_maps::MapError> for Error {
 }
 impl From<shlight_geometry::GeometryError> for Error {
     fn from(e: shlight_geometry::GeometryError) -> Self {
-        // The loaders report an unreadable file as "cannot read FILE: <io error>".
+        // The loaders report an unreadable file as "FILE: cannot read: <io error>"; anything else
+        // (a corrupt file, a bad mesh) is a ValueError.
         let msg = e.to_string();
-        if let Some(p) = &e.file {
-            if !p.exists() {
-                return Error(io_error(ErrorKind::NotFound, msg));
-            }
+        if let (Some(p), true) = (&e.file, e.message.starts_with("cannot read")) {
+            let kind = match std::fs::metadata(p) {
+                Err(m) => m.kind(),
+                Ok(_) => ErrorKind::Other,
+            };
+            return Error(io_error(kind, msg));
         }
         Error(value_error(msg))
     }
 }
 impl From<shlight_transfer::TransferError> for Error {
     fn from(e: shlight_transfer::TransferError) -> Self {
+        // The transfer crate reads no files itself (the bindings read them with `read_file`),
+        // so its errors are bad values or bad contents.
         if e.is_interrupted() {
             return Error(interrupted());
-        }
-        if let Some(p) = &e.file {
-            if !p.exists() {
-                return Error(io_error(ErrorKind::NotFound, &e));
-            }
         }
         Error(value_error(e))
     }
