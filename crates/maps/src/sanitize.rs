@@ -13,6 +13,19 @@ pub struct SanitizeReport {
     pub negative: usize,
 }
 
+impl SanitizeReport {
+    /// The one line to tell the user what sanitizing changed (None when it changed nothing):
+    /// `name` the map, `option` the switch that asked for it (`--sanitize`, `sanitize=True`).
+    pub fn message(&self, name: &str, option: &str) -> Option<String> {
+        (self.non_finite + self.negative > 0).then(|| {
+            format!(
+                "{name}: set {} NaN/infinite texel(s) to zero and clamped {} texel(s) with negative values to zero ({option})",
+                self.non_finite, self.negative
+            )
+        })
+    }
+}
+
 /// Count bad texels; with `fix` zero them, without it return an error if there are any.
 /// The error's `face` names the cube face (for the faces layout) so the caller can name its file.
 pub fn sanitize(map: &mut EnvMap, fix: bool) -> Result<SanitizeReport, MapError> {
@@ -96,5 +109,20 @@ mod tests {
         let mut im = Image::new(16, 16).unwrap();
         im.set(0, 0, [f32::NAN; 3]); // corner of an angular map
         assert!(sanitize(&mut EnvMap::new(Layout::Angular, im).unwrap(), false).is_ok());
+    }
+}
+
+#[cfg(test)]
+mod message_tests {
+    use super::SanitizeReport;
+
+    #[test]
+    fn the_report_line_says_what_changed_and_who_asked() {
+        assert_eq!(SanitizeReport::default().message("a.hdr", "--sanitize"), None);
+        let r = SanitizeReport { non_finite: 2, negative: 5 };
+        assert_eq!(
+            r.message("a.hdr", "sanitize=True").as_deref(),
+            Some("a.hdr: set 2 NaN/infinite texel(s) to zero and clamped 5 texel(s) with negative values to zero (sanitize=True)")
+        );
     }
 }

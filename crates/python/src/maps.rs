@@ -61,14 +61,9 @@ fn texel_error(name: &str, e: MapError) -> Error {
 
 /// Issue the CLI's stderr report of a sanitized map as a Python warning.
 fn warn_sanitized(py: Python<'_>, name: &str, rep: &SanitizeReport) -> PyResult<()> {
-    if rep.non_finite + rep.negative == 0 {
-        return Ok(());
+    if let Some(msg) = rep.message(name, "sanitize=True") {
+        py.import("warnings")?.call_method1("warn", (msg,))?;
     }
-    let msg = format!(
-        "{name}: set {} NaN/infinite texel(s) to zero and clamped {} texel(s) with negative values (sanitize=True)",
-        rep.non_finite, rep.negative
-    );
-    py.import("warnings")?.call_method1("warn", (msg,))?;
     Ok(())
 }
 

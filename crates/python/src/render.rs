@@ -154,9 +154,7 @@ fn load_light(input: &LightInput, layout: Option<&str>, sanitize: bool, rotation
             let layout = layout.map(|l| l.parse::<Layout>().map_err(|e| err(format!("layout: {e}")))).transpose()?;
             let mut map: EnvMap = shlight_maps::load::load_map(p, layout)?;
             let rep = shlight_maps::sanitize::sanitize(&mut map, sanitize).map_err(|e| e.with_file(p))?;
-            if rep.non_finite + rep.negative > 0 {
-                warnings.push(format!("{}: set {} non-finite and {} negative texels to zero (sanitize=True)", p.display(), rep.non_finite, rep.negative));
-            }
+            warnings.extend(rep.message(&p.display().to_string(), "sanitize=True"));
             Ok(Environment::Map { map, rotation: rotation.copied() })
         }
     }

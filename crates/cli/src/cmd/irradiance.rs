@@ -75,13 +75,8 @@ pub fn load_map(path: &Path, layout: Option<&str>, sanitize: bool) -> Result<Env
     let layout: Option<Layout> = layout.map(|l| l.parse().map_err(|e| anyhow!("--layout: {e}"))).transpose()?;
     let mut map = shlight_maps::load::load_map(path, layout).map_err(|e| anyhow!("{e}"))?;
     let rep = shlight_maps::sanitize::sanitize(&mut map, sanitize).map_err(|e| anyhow!("{}", e.with_file(path)))?;
-    if rep.non_finite + rep.negative > 0 {
-        eprintln!(
-            "shlight: {}: set {} non-finite and {} negative texels to zero (--sanitize)",
-            path.display(),
-            rep.non_finite,
-            rep.negative
-        );
+    if let Some(m) = rep.message(&path.display().to_string(), "--sanitize") {
+        eprintln!("shlight: {m}");
     }
     Ok(map)
 }

@@ -66,13 +66,8 @@ impl MapInput {
         let file_of = |face: Option<usize>| -> &Path { &files[face.unwrap_or(0).min(files.len() - 1)] };
         match shlight_maps::sanitize::sanitize(&mut map, self.sanitize) {
             Ok(rep) => {
-                if rep.non_finite + rep.negative > 0 {
-                    eprintln!(
-                        "shlight: {}: set {} NaN/infinite texel(s) to zero and clamped {} texel(s) with negative values (--sanitize)",
-                        self.name(),
-                        rep.non_finite,
-                        rep.negative
-                    );
+                if let Some(m) = rep.message(&self.name(), "--sanitize") {
+                    eprintln!("shlight: {m}");
                 }
             }
             Err(e) => {
