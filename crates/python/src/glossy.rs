@@ -272,11 +272,6 @@ impl Shrm {
     }
 }
 
-/// shrm_build(light, brdf, *, lmax=None, view_lmax=None, size=None, rotation=None,
-///            epsilon=0.02, max_mib=256.0, reference=False, reference_env=None,
-///            reference_view_extra=6, layout=None, progress=None, threads=None)
-/// --
-///
 /// Build an SH reflection map, as `shlight shrm build` (same names, defaults and checks).
 ///
 /// light: an environment map path (.hdr, .exr, .pfm, .png, …; `layout` by name or from the
@@ -364,9 +359,6 @@ fn shrm_build(
     Ok(Shrm { inner: shrm, build: Some(BuildInfo { choice: Some(choice), given, reference }) })
 }
 
-/// shrm_eval(shrm, normals, views, *, threads=None)
-/// --
-///
 /// Exit radiance of a reflection map (a Shrm or a .shrm path) at (normal, view) pairs, as
 /// `shlight shrm eval`: normals and views float32 or float64 (N, 3), C-contiguous, world frame,
 /// views toward the eye, both normalized here. Returns float32 (N, channels). See Shrm.eval.

@@ -165,13 +165,6 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
     arrays::to_numpy_f32(py, img.into_data(), &[h, w, 3])
 }
 
-/// render(mesh, light, mode, *, size=None, camera=None, rotate_light=None, background="env",
-///        lmax=None, samples=256, bounces=None, albedo=None, seed=1, spp=None, sampling=None,
-///        light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None,
-///        backend=None, weld=False, layout=None, sanitize=False, return_info=False,
-///        progress=None, threads=None)
-/// --
-///
 /// Render a mesh lit by a distant environment on the CPU, as `shlight render` (same modes,
 /// names, defaults and checks): one primary ray per pixel centre; returns the linear radiance
 /// image, float32 (height, width, 3), row 0 at the top (what `shlight render -o x.pfm`
@@ -396,9 +389,6 @@ fn image_from(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Image> {
     Image::from_data(shape[1], shape[0], data).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
 }
 
-/// compare(image, reference, *, mask="nonzero", range=None)
-/// --
-///
 /// Compare an image with a reference pixel by pixel, as `shlight compare A B -o heat.pfm`:
 /// relative error of the Rec. 709 luminance |Y_A − Y_B| / |Y_B| (floored at 1e-6 of B's mean),
 /// its mean and maximum, the error as a fraction of B's brightest pixel, the RMSE over all
