@@ -214,7 +214,16 @@ fn basis<'py>(py: Python<'py>, dirs: &Bound<'py, PyAny>, lmax: usize, out: Optio
                 let mut w = out_arr.try_readwrite().map_err(|e| PyValueError::new_err(format!("out: {e}")))?;
                 let dst = w.as_slice_mut().map_err(value_error)?;
                 let dirs3 = arrays::triples(src);
-                let eval = || shlight_sh::basis::eval_basis_batch_checked(lmax, dirs3, dst).map_err(|e| Error(PyValueError::new_err(format!("dirs: {e}"))));
+                // A new array's pages are fresh: ordinary stores (see eval_basis_batch_checked_fresh).
+                let fresh = out.is_none();
+                let eval = || {
+                    let r = if fresh {
+                        shlight_sh::basis::eval_basis_batch_checked_fresh(lmax, dirs3, dst)
+                    } else {
+                        shlight_sh::basis::eval_basis_batch_checked(lmax, dirs3, dst)
+                    };
+                    r.map_err(|e| Error(PyValueError::new_err(format!("dirs: {e}"))))
+                };
                 if nvalues < DETACH_MIN_VALUES && threads.is_none() {
                     run_here(eval)?;
                 } else {
