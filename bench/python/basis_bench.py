@@ -151,6 +151,7 @@ def main():
     if args.worker:
         return worker(args)
 
+    ov = overhead()  # first, in a quiet process (after the rounds it read up to 2x higher)
     best = {}
     lines = []
     for rnd in range(args.rounds):
@@ -173,7 +174,6 @@ def main():
                         b[k] = min(b[k], x)
             print(f"round {rnd + 1}/{args.rounds}, {T} thread(s) done", file=sys.stderr, flush=True)
 
-    ov = overhead()
     load = os.getloadavg()
     print(f"\n{args.n} float32 directions, best of {args.rounds} rounds x >= {args.reps} runs; "
           f"load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}\n")
