@@ -96,6 +96,15 @@ pub fn f32_array<'py>(obj: &Bound<'py, PyAny>, name: &str, want: &[Option<usize>
 /// A small input (coefficients, a matrix, a colour) as float64 through `numpy.asarray`: one copy
 /// at most, which the docs state. Returns the values in C order and the shape.
 pub fn small_f64(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    // Fast path: an input that already is a C-contiguous float64 array is read directly, without
+    // a call into numpy (that call is most of the cost of a tiny `rotate`).
+    if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
+        if let Ok(r) = a.try_readonly() {
+            if let Ok(v) = r.as_slice() {
+                return Ok((v.to_vec(), r.shape().to_vec()));
+            }
+        }
+    }
     let py = obj.py();
     let np = py.import("numpy")?;
     let arr = np

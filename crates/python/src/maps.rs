@@ -130,9 +130,6 @@ fn size_from(layout: Layout, size: &Bound<'_, PyAny>) -> PyResult<(usize, usize)
     )))
 }
 
-/// read_image(path)
-/// --
-///
 /// Read an image file as linear RGB radiance: float32 array of shape (H, W, 3), row 0 at the
 /// top. Formats (told by the file's first bytes, so a misnamed file still reads): Radiance .hdr,
 /// OpenEXR (.exr; the R, G, B channels, or Y replicated; alpha dropped), PFM, PNG and JPEG (8/16
@@ -146,9 +143,6 @@ fn read_image(py: Python<'_>, path: PathBuf) -> PyResult<Bound<'_, PyAny>> {
     arrays::to_numpy_f32(py, im.into_data(), &[h, w, 3])
 }
 
-/// write_image(path, image, exposure=0.0, tonemap="clamp", half=False)
-/// --
-///
 /// Write an image atomically (a temporary file in the same folder, then a rename: a failed call
 /// never leaves a partial file), in the format of the path's extension: .hdr (RGBE; negative
 /// values are written as 0), .exr (32-bit float, or half with half=True), .pfm (32-bit float)
@@ -196,9 +190,6 @@ fn input_name(path: Option<&Path>, faces: Option<&str>) -> String {
     }
 }
 
-/// load_map(path=None, layout=None, faces=None, sanitize=False)
-/// --
-///
 /// Read an environment map as `shlight project` reads its input: `path` one image file (any
 /// format read_image reads) in `layout` (angular, mirrorball, vcross, hcross, latlong; None:
 /// from the aspect ratio, 1:1 angular, 3:4 vcross, 4:3 hcross, 2:1 latlong; a mirror ball must
@@ -219,9 +210,6 @@ fn load_map<'py>(py: Python<'py>, path: Option<PathBuf>, layout: Option<&str>, f
     Ok((map_to_numpy(py, map)?, name))
 }
 
-/// project(image, layout, lmax, rotation=None, window=None, method="auto", sanitize=False, progress=None, threads=None)
-/// --
-///
 /// Project an environment map held in memory onto SH: c_i = sum over texels of
 /// L(texel) y_i(dir(texel)) dOmega(texel) with each texel's exact solid angle, as
 /// `shlight project` (the same code: project(read_image(f), layout, ...) equals project_file(f,
@@ -278,9 +266,6 @@ fn project<'py>(
     coeffs_to(py, c, false)
 }
 
-/// project_file(path, lmax, layout=None, faces=None, sanitize=False, rotation=None, window=None, method="auto", progress=None, threads=None)
-/// --
-///
 /// Read an environment map file and project it onto SH: the coefficients `shlight project PATH
 /// --lmax L [--layout ..] [--faces ..] [--sanitize] [--rotate ..] [--window ..] [--method ..]`
 /// writes, bit for bit. path, layout, faces, sanitize: as load_map (path None with faces=...;
@@ -324,9 +309,6 @@ fn project_file<'py>(
     coeffs_to(py, c, false)
 }
 
-/// reconstruct(coeffs, layout, size, window=None, progress=None, threads=None)
-/// --
-///
 /// Render SH coefficients into an environment map: every texel in the layout's domain gets
 /// f~ = sum_i c_i y_i at its centre direction (texels outside stay black), as `shlight
 /// reconstruct COEFFS --layout L --size S [--window W]` (bit for bit, before the file encoding).
@@ -363,9 +345,6 @@ fn reconstruct<'py>(
     map_to_numpy(py, map)
 }
 
-/// convert_map(image, from_layout, to_layout, size, supersample=4, sanitize=False, progress=None, threads=None)
-/// --
-///
 /// Resample an environment map into another layout and size, as `shlight convert`: each output
 /// texel is the solid-angle-weighted mean of supersample x supersample regularly spaced
 /// subsamples over its footprint, each a bilinear look-up in the source, so the map's integral

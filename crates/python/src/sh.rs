@@ -30,7 +30,7 @@ fn check_lmax(lmax: usize, max: usize) -> PyResult<()> {
 /// Coefficients from a Python array of shape `(n,)` or `(n, channels)`; returns them and
 /// whether the input was one-dimensional.
 pub fn coeffs_from(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(ShCoeffs, bool)> {
-    let (v, shape) = small_f64(obj, name)?;
+    let (v, shape) = arrays::small_f64(obj, name)?;
     let (n, channels, one_d) = match shape.as_slice() {
         [n] => (*n, 1, true),
         [n, c] => (*n, *c, false),
@@ -62,7 +62,7 @@ pub fn coeffs_to<'py>(py: Python<'py>, c: ShCoeffs, one_d: bool) -> PyResult<Bou
 
 /// A 3×3 rotation matrix from an array-like (checked orthonormal with determinant +1).
 pub fn matrix_from(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3> {
-    let (v, shape) = small_f64(obj, name)?;
+    let (v, shape) = arrays::small_f64(obj, name)?;
     if shape != [3, 3] {
         return Err(PyValueError::new_err(format!("{name}: expected a 3x3 matrix, got {}", arrays::describe(obj))));
     }
@@ -71,24 +71,9 @@ pub fn matrix_from(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3> {
     Ok(m)
 }
 
-/// [`arrays::small_f64`] with a fast path: an input that already is a C-contiguous float64 array
-/// is read directly, without a call into numpy (that call is most of the cost of a tiny
-/// `rotate`). Anything else goes through `numpy.ascontiguousarray` as documented there.
-/// (A candidate for `arrays.rs`; kept here because that file belongs to another part.)
-fn small_f64(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
-    if let Ok(a) = obj.cast::<PyArrayDyn<f64>>() {
-        if let Ok(r) = a.try_readonly() {
-            if let Ok(v) = r.as_slice() {
-                return Ok((v.to_vec(), r.shape().to_vec()));
-            }
-        }
-    }
-    arrays::small_f64(obj, name)
-}
-
 /// `N` finite numbers from a sequence or array of shape `(N,)`.
 fn vec_n<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
-    let (v, shape) = small_f64(obj, name)?;
+    let (v, shape) = arrays::small_f64(obj, name)?;
     if shape != [N] {
         return Err(PyValueError::new_err(format!("{name}: expected {N} numbers (shape ({N},)), got {}", arrays::describe(obj))));
     }
@@ -114,7 +99,7 @@ fn colour_from(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, bool)>
             return Ok((vec![v], true));
         }
     }
-    let (v, shape) = small_f64(obj, name)?;
+    let (v, shape) = arrays::small_f64(obj, name)?;
     match shape.len() {
         0 => {}
         1 if !v.is_empty() => {}
@@ -158,9 +143,6 @@ pub fn apply_window(py: Python<'_>, c: ShCoeffs, spec: &str) -> PyResult<(ShCoef
     Ok((w.coeffs, w.window))
 }
 
-/// basis(dirs, lmax, out=None, threads=None)
-/// --
-///
 /// The real SH basis y_lm at unit directions: orthonormal, without the Condon-Shortley phase
 /// (y_1,-1 = +0.488603 y, y_1,0 = 0.488603 z, y_1,1 = +0.488603 x), flat index i = l*(l+1)+m,
 /// z the polar axis (docs/conventions.md).
@@ -239,9 +221,6 @@ fn basis<'py>(py: Python<'py>, dirs: &Bound<'py, PyAny>, lmax: usize, out: Optio
     }
 }
 
-/// Rotation(rotation, lmax)
-/// --
-///
 /// A reusable SH rotation: the block-diagonal matrix D(R) turning the coefficients of f into
 /// those of g(s) = f(R^T s), the environment turned by R (a light at direction d moves to R d).
 ///
@@ -280,9 +259,6 @@ impl Rotation {
         matrix_to_numpy(py, &self.matrix)
     }
 
-    /// band(l)
-    /// --
-    ///
     /// The (2l+1)x(2l+1) block D^l of band l (float64, row-major, rows and columns m = -l..l):
     /// g_lm = sum_n D^l[m+l, n+l] f_ln. Orthogonal. l at most lmax.
     fn band<'py>(&self, py: Python<'py>, l: usize) -> PyResult<Bound<'py, PyAny>> {
@@ -290,18 +266,12 @@ impl Rotation {
         arrays::to_numpy_f64(py, self.inner.band(l).to_vec(), &[2 * l + 1, 2 * l + 1])
     }
 
-    /// inverse()
-    /// --
-    ///
     /// The inverse rotation (R^T; every band transposed), same lmax.
     fn inverse(&self) -> Rotation {
         let m = self.matrix;
         Rotation { inner: self.inner.inverse(), matrix: [[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]] }
     }
 
-    /// apply(coeffs)
-    /// --
-    ///
     /// The rotated coefficients: float64 of the same shape as coeffs, ((lmax+1)**2,) or
     /// ((lmax+1)**2, channels), whose lmax is at most the rotation's. coeffs is read through
     /// numpy.asarray (one copy); NaN/inf raise ValueError. The same bits as rotate() and as
@@ -335,9 +305,6 @@ impl Rotation {
     }
 }
 
-/// rotate(coeffs, rotation)
-/// --
-///
 /// Rotate SH coefficients: the result describes g(s) = f(R^T s), the environment turned by R
 /// (a light at direction d moves to R d), as `shlight rotate` (bit for bit).
 ///
@@ -357,9 +324,6 @@ fn rotate<'py>(py: Python<'py>, coeffs: &Bound<'py, PyAny>, rotation: &Bound<'py
     coeffs_to(py, r, one_d)
 }
 
-/// rotation_matrix(spec)
-/// --
-///
 /// The 3x3 rotation matrix (float64, row-major, acting on column vectors) of a rotation spec,
 /// the grammar of the CLI's --rotate, with its messages:
 ///
@@ -377,9 +341,6 @@ fn rotation_matrix<'py>(py: Python<'py>, spec: &str) -> PyResult<Bound<'py, PyAn
     matrix_to_numpy(py, &m)
 }
 
-/// axis_angle_matrix(axis, degrees)
-/// --
-///
 /// The rotation by `degrees` about `axis` (3 numbers, normalized here; zero or non-finite is a
 /// ValueError), counter-clockwise when the axis points at the viewer (right-hand rule), as
 /// "axis-angle:ax,ay,az,DEG". Returns a 3x3 float64 matrix acting on column vectors.
@@ -390,9 +351,6 @@ fn axis_angle_matrix<'py>(py: Python<'py>, axis: &Bound<'py, PyAny>, degrees: f6
     matrix_to_numpy(py, &m)
 }
 
-/// euler_zyz_matrix(a, b, c)
-/// --
-///
 /// R = Rz(a) Ry(b) Rz(c), angles in degrees, each right-handed about the fixed axis (applied to
 /// a vector, c about z acts first, then b about y, then a about z), as "euler-zyz:A,B,C".
 /// Returns a 3x3 float64 matrix acting on column vectors.
@@ -402,9 +360,6 @@ fn euler_zyz_matrix<'py>(py: Python<'py>, a: f64, b: f64, c: f64) -> PyResult<Bo
     matrix_to_numpy(py, &shlight_sh::rotation::matrix_from_euler_zyz(a.to_radians(), b.to_radians(), c.to_radians()))
 }
 
-/// quaternion_matrix(q)
-/// --
-///
 /// The rotation v -> q v q* of the quaternion q = (w, x, y, z) (scalar part first; normalized
 /// here, so q and -q, and any non-zero multiple, give the same matrix), as
 /// "quaternion:w,x,y,z". Zero or non-finite q is a ValueError. Returns a 3x3 float64 matrix.
@@ -415,9 +370,6 @@ fn quaternion_matrix<'py>(py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bo
     matrix_to_numpy(py, &m)
 }
 
-/// window(coeffs, spec)
-/// --
-///
 /// Window coefficients against ringing, as the CLI's --window SPEC (shlight project/reconstruct):
 /// band l is multiplied by h_l (h_0 = 1, the mean is kept); windows are zonal, so they commute
 /// with rotation. spec (case-insensitive):
@@ -442,9 +394,6 @@ fn window<'py>(py: Python<'py>, coeffs: &Bound<'py, PyAny>, spec: &str) -> PyRes
     coeffs_to(py, w, one_d)
 }
 
-/// window_factors(spec, lmax)
-/// --
-///
 /// The per-band factors h_0..h_lmax (float64, shape (lmax+1,)) of a window spec at degree lmax
 /// (see window(); a bare family name resolves to its default for this lmax). A "dering" spec
 /// depends on the coefficients and raises ValueError: use dering(), whose report gives them.
@@ -463,9 +412,6 @@ fn window_factors<'py>(py: Python<'py>, spec: &str, lmax: usize) -> PyResult<Bou
     arrays::to_numpy_f64(py, w.factors(lmax), &[lmax + 1])
 }
 
-/// dering(coeffs, family="laplacian")
-/// --
-///
 /// Automatic deringing: the least smoothing window of `family` (hanning, lanczos, sinc4,
 /// gaussian or laplacian; default laplacian, Sloan's, as the CLI's bare "dering") whose
 /// reconstruction is non-negative over the whole sphere, one window for every channel (colours
@@ -493,9 +439,6 @@ fn dering<'py>(py: Python<'py>, coeffs: &Bound<'py, PyAny>, family: &str) -> PyR
     Ok((coeffs_to(py, out, one_d)?, d))
 }
 
-/// irradiance(radiance, lmax=2)
-/// --
-///
 /// Irradiance coefficients E_lm = A_l L_lm (Ramamoorthi & Hanrahan 2001) of radiance
 /// coefficients L: E(n) = integral of L(w) max(n.w, 0) dw over the sphere, in the radiance's
 /// unit times sr (W m^-2 for W m^-2 sr^-1); A_l = pi, 2pi/3, pi/4, 0, -pi/24, 0, pi/64, ...
@@ -514,9 +457,6 @@ fn irradiance<'py>(py: Python<'py>, radiance: &Bound<'py, PyAny>, lmax: usize) -
     coeffs_to(py, e, one_d)
 }
 
-/// irradiance_quadratic_form(radiance)
-/// --
-///
 /// R&H 2001 eq. 12: one symmetric 4x4 matrix M per channel with E(n) = n^T M n, n = (x, y, z, 1)
 /// for a unit normal (x, y, z), from bands 0..2 of the irradiance of the radiance coefficients
 /// (missing bands count as zero; higher bands are ignored). Returns float64 of shape
@@ -530,9 +470,6 @@ fn irradiance_quadratic_form<'py>(py: Python<'py>, radiance: &Bound<'py, PyAny>)
     arrays::to_numpy_f64(py, ms.iter().flatten().flatten().copied().collect(), &[k, 4, 4])
 }
 
-/// eval_quadratic(matrices, dirs)
-/// --
-///
 /// Evaluate irradiance quadratic forms: E = n^T M n with n = (x, y, z, 1). matrices: (4, 4) or
 /// (channels, 4, 4) (as irradiance_quadratic_form returns; symmetric, the upper triangle is
 /// read); dirs: unit normals, float64 array of shape (N, 3) or one normal of shape (3,) (read
@@ -540,14 +477,14 @@ fn irradiance_quadratic_form<'py>(py: Python<'py>, radiance: &Bound<'py, PyAny>)
 /// matrix (one normal: (channels,) or a float).
 #[pyfunction]
 fn eval_quadratic<'py>(py: Python<'py>, matrices: &Bound<'py, PyAny>, dirs: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    let (mv, ms) = small_f64(matrices, "matrices")?;
+    let (mv, ms) = arrays::small_f64(matrices, "matrices")?;
     let (k, one_m) = match ms.as_slice() {
         [4, 4] => (1, true),
         [k, 4, 4] if *k > 0 => (*k, false),
         _ => return Err(PyValueError::new_err(format!("matrices: expected shape (4, 4) or (channels, 4, 4), got {}", arrays::describe(matrices)))),
     };
     arrays::check_finite("matrices", &mv, 16)?;
-    let (dv, ds) = small_f64(dirs, "dirs")?;
+    let (dv, ds) = arrays::small_f64(dirs, "dirs")?;
     let (nd, one_d) = match ds.as_slice() {
         [3] => (1, true),
         [n, 3] => (*n, false),
@@ -572,9 +509,6 @@ fn light_coeffs<'py>(py: Python<'py>, light: Light, lmax: usize, scalar: bool) -
     coeffs_to(py, c, scalar)
 }
 
-/// directional_light(direction, color, lmax)
-/// --
-///
 /// A directional light (a delta toward `direction`, 3 numbers, normalized here) in SH, as
 /// `shlight light add --directional x,y,z,C`: c_i = E y_i(d), exactly projected at any lmax.
 /// color: the irradiance E (W m^-2, or your unit) that the light gives a surface facing it, one
@@ -589,9 +523,6 @@ fn directional_light<'py>(py: Python<'py>, direction: &Bound<'py, PyAny>, color:
     light_coeffs(py, Light::Directional { dir, irradiance: c }, lmax, scalar)
 }
 
-/// cone_light(direction, inner, outer, color, lmax)
-/// --
-///
 /// A cone light, as `shlight light add --cone x,y,z,INNER,OUTER,C`: radiance `color` within
 /// `inner` degrees of `direction` (normalized), falling to 0 at `outer` degrees along a
 /// smoothstep in cos(theta) (inner == outer: a hard-edged cone); 0 <= inner <= outer <= 180,
@@ -604,9 +535,6 @@ fn cone_light<'py>(py: Python<'py>, direction: &Bound<'py, PyAny>, inner: f64, o
     light_coeffs(py, Light::Cone { dir, inner: inner.to_radians(), outer: outer.to_radians(), radiance: c }, lmax, scalar)
 }
 
-/// sphere_light(position, radius, color, lmax)
-/// --
-///
 /// A spherical light, as `shlight light add --sphere px,py,pz,R,C`: a sphere of radius `radius`
 /// centred at `position` (3 numbers, |position| > radius > 0) with surface radiance `color`,
 /// seen from the origin as a disk of angular radius asin(radius/|position|). color: a number or
@@ -619,9 +547,6 @@ fn sphere_light<'py>(py: Python<'py>, position: &Bound<'py, PyAny>, radius: f64,
     light_coeffs(py, Light::Spherical { pos, radius, radiance: c }, lmax, scalar)
 }
 
-/// hemisphere_light(sky, ground, lmax, up=(0, 1, 0), linear=False)
-/// --
-///
 /// A hemisphere light, as `shlight light add --hemisphere [ux,uy,uz,]SKY,GROUND`: radiance `sky`
 /// where w.up > 0 and `ground` below (up: the world's +y by default, normalized here). With
 /// linear=True, DirectXMath's hemisphere light (--hemisphere-linear): linear in cos(theta) from
@@ -649,9 +574,6 @@ fn hemisphere_light<'py>(py: Python<'py>, sky: &Bound<'py, PyAny>, ground: &Boun
     light_coeffs(py, l, lmax, s1 && g1)
 }
 
-/// sh_product(a, b, lmax=None)
-/// --
-///
 /// The pointwise product of two SH functions projected onto degree lmax, per channel:
 /// (f g)_k = sum_ij G_ijk a_i b_j with the Gaunt coefficients G_ijk = integral y_i y_j y_k.
 /// Exact to rounding; with lmax >= lmax_a + lmax_b it is the whole product, otherwise its

@@ -2,14 +2,13 @@
 //! Also the map-input options and helpers `reconstruct` and `convert` share.
 use crate::common::{parse_rotation_spec, write_output};
 use anyhow::{anyhow, bail, Context, Result};
-use shlight_maps::load::{face_paths, load_faces};
 use shlight_maps::project::{progress_total, Method, ProjectOptions};
 use shlight_maps::{EnvMap, Layout};
 use shlight_sh::coeffs_file::CoeffsFile;
 use shlight_sh::window::WindowSpec;
 use shlight_sh::{ShCoeffs, MAX_LMAX};
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// clap value parser for `--layout`/`--to`.
 pub fn parse_layout(s: &str) -> std::result::Result<Layout, String> {
@@ -47,36 +46,10 @@ impl MapInput {
 
     /// Read the map and check (or sanitize) its texels; every error names the file.
     pub fn load(&self) -> Result<EnvMap> {
-        let (mut map, files) = match (&self.faces, &self.input) {
-            (Some(_), Some(p)) => bail!("give either an input file ({}) or --faces, not both", p.display()),
-            (None, None) => bail!("no input map: give a file, or --faces px,nx,py,ny,pz,nz"),
-            (Some(spec), None) => {
-                if self.layout.is_some_and(|l| l != Layout::Faces) {
-                    bail!("--faces is the faces layout; --layout {} does not fit it", self.layout.unwrap());
-                }
-                let paths = face_paths(spec).map_err(|e| anyhow!("{e}"))?;
-                (load_faces(&paths).map_err(|e| anyhow!("{e}"))?, paths)
-            }
-            (None, Some(p)) => {
-                let s = p.to_string_lossy();
-                let paths = if s.contains("{face}") { face_paths(&s).map_err(|e| anyhow!("{e}"))? } else { vec![p.clone()] };
-                (shlight_maps::load::load_map(p, self.layout).map_err(|e| anyhow!("{e}"))?, paths)
-            }
-        };
-        let file_of = |face: Option<usize>| -> &Path { &files[face.unwrap_or(0).min(files.len() - 1)] };
-        match shlight_maps::sanitize::sanitize(&mut map, self.sanitize) {
-            Ok(rep) => {
-                if let Some(m) = rep.message(&self.name(), "--sanitize") {
-                    eprintln!("shlight: {m}");
-                }
-            }
-            Err(e) => {
-                let face = match &e {
-                    shlight_maps::MapError::BadTexels { face, .. } => *face,
-                    _ => None,
-                };
-                return Err(anyhow!("{}", e.with_file(file_of(face))));
-            }
+        let (map, rep) = shlight_maps::load::load_input(self.input.as_deref(), self.faces.as_deref(), self.layout, self.sanitize)
+            .map_err(|e| anyhow!("{e}"))?;
+        if let Some(m) = rep.message(&self.name(), "--sanitize") {
+            eprintln!("shlight: {m}");
         }
         Ok(map)
     }
