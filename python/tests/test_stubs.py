@@ -18,8 +18,8 @@ def test_stubs_match_the_native_module():
 
 
 def test_package_and_examples_type_check():
-    import shlight
-
-    package = pathlib.Path(shlight.__file__).parent
-    r = run("mypy", "--ignore-missing-imports", "--no-incremental", str(package), str(ROOT / "examples"))
-    assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-2000:]
+    # The installed package by name (a path inside site-packages would make mypy treat
+    # site-packages itself as a source root), and the examples as files.
+    for target in (["-p", "shlight"], sorted(map(str, (ROOT / "examples").glob("*.py")))):
+        r = run("mypy", "--ignore-missing-imports", "--no-incremental", *target)
+        assert r.returncode == 0, r.stdout[-6000:] + r.stderr[-2000:]
