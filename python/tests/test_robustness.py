@@ -263,15 +263,19 @@ print("STILL USABLE", t.vertex_count, flush=True)
         # Clustered PCA of 8171 glossy matrices of 625 values into 1024 clusters: minutes.
         ("g = shlight.bake_prt(m, lmax=4, samples=16, glossy=True, glossy_samples=16)",
          "shlight.compress(g, clusters=1024, pca=16, iterations=500, threads=1)"),
+        # A per-texel projection of the 1500x1500 probe at lmax 140 (19,881 functions per texel):
+        # about 20 s on one core here.
+        ("", "shlight.project_file({probe!r}, 140, method='per-texel', threads=1)"),
     ],
-    ids=["bake", "path-tracer", "cpca"],
+    ids=["bake", "path-tracer", "cpca", "projection"],
 )
 def test_ctrl_c_interrupts_a_long_call_promptly(data, setup, call):
     import time
 
     mesh = str(data / "meshes" / "bun_zipper_res2.ply")
     light = str(data / "probes" / "probulator_grace_latlong.hdr")
-    code = CHILD_SIGINT.format(mesh=mesh, setup=setup, call=call.format(light=light))
+    probe = str(data / "probes" / "grace_probe.hdr")
+    code = CHILD_SIGINT.format(mesh=mesh, setup=setup, call=call.format(light=light, probe=probe))
     p = run_child(code)
     try:
         assert p.stdout.readline().strip() == "STARTED"

@@ -19,6 +19,8 @@ pub enum MapError {
     Invalid(String),
     /// An error from the SH math core.
     Sh(shlight_sh::ShError),
+    /// The caller cancelled the work ([`crate::ProjectOptions::cancelled`]).
+    Interrupted,
 }
 
 impl MapError {
@@ -63,6 +65,7 @@ impl fmt::Display for MapError {
             }
             MapError::Invalid(s) => f.write_str(s),
             MapError::Sh(e) => write!(f, "{e}"),
+            MapError::Interrupted => f.write_str("interrupted"),
         }
     }
 }

@@ -53,6 +53,15 @@ pub struct ProjectOptions<'a> {
     /// Called (from any thread) with the number of rows just finished; the total is
     /// [`progress_total`].
     pub progress: Option<&'a (dyn Fn(usize) + Sync)>,
+    /// Polled (from any thread) before each block of rows: once it returns true the remaining
+    /// blocks are skipped and [`project`] returns [`MapError::Interrupted`] (Ctrl-C from Python).
+    pub cancelled: Option<&'a (dyn Fn() -> bool + Sync)>,
+}
+
+impl ProjectOptions<'_> {
+    fn is_cancelled(&self) -> bool {
+        self.cancelled.is_some_and(|c| c())
+    }
 }
 
 impl<'a> ProjectOptions<'a> {
@@ -83,6 +92,9 @@ pub fn project(map: &EnvMap, opts: &ProjectOptions) -> Result<ShCoeffs, MapError
         }
         _ => project_per_texel(map, opts),
     };
+    if opts.is_cancelled() {
+        return Err(MapError::Interrupted);
+    }
     Ok(ShCoeffs::from_vec(opts.lmax, 3, data)?)
 }
 
@@ -135,6 +147,9 @@ fn project_per_texel(map: &EnvMap, opts: &ProjectOptions) -> Vec<f64> {
         .par_iter()
         .map(|rows| {
             let mut acc = vec![0.0f64; 3 * n];
+            if opts.is_cancelled() {
+                return acc;
+            }
             let mut ybuf = vec![0.0f64; CHUNK * n];
             let mut cdirs = [[0.0f64; 3]; CHUNK];
             let mut crgb = [[0.0f64; 3]; CHUNK];
@@ -472,6 +487,9 @@ fn project_latlong_separable(map: &EnvMap, opts: &ProjectOptions) -> Vec<f64> {
         .par_iter()
         .map(|rows| {
             let mut acc = vec![0.0f64; 3 * n];
+            if opts.is_cancelled() {
+                return acc;
+            }
             let mut fs = vec![vec![[0.0f64; 3]; q_count]; ROWS_AT_ONCE];
             let mut e = vec![[0.0f64; 3]; n_az];
             let mut dirs = vec![[0.0f64; 3]; n_az];

@@ -149,8 +149,8 @@ fn separable_equals_per_texel() {
         let map = noise_latlong(w, h);
         for lmax in [0, 2, 8, 13] {
             for rotation in [None, Some(rot)] {
-                let a = project(&map, &ProjectOptions { lmax, method: Method::PerTexel, rotation, progress: None }).unwrap();
-                let b = project(&map, &ProjectOptions { lmax, method: Method::Separable, rotation, progress: None }).unwrap();
+                let a = project(&map, &ProjectOptions { lmax, method: Method::PerTexel, rotation, progress: None, cancelled: None }).unwrap();
+                let b = project(&map, &ProjectOptions { lmax, method: Method::Separable, rotation, progress: None, cancelled: None }).unwrap();
                 let scale = a.get(0, 0).abs();
                 for (x, y) in a.as_slice().iter().zip(b.as_slice()) {
                     assert!((x - y).abs() < 2e-6 * scale, "{w}x{h} lmax {lmax}: {x} vs {y}");
@@ -358,5 +358,19 @@ fn real_probes_match_ramamoorthi_hanrahan_2001_table() {
                 assert!((ours - t.get(i, k)).abs() < 0.0075, "{name} c[{i}][{k}]: {ours:.4} vs {}", t.get(i, k));
             }
         }
+    }
+}
+
+#[test]
+fn a_cancelled_projection_returns_interrupted() {
+    use shlight_maps::{EnvMap, Image, Layout, MapError, ProjectOptions};
+    let img = Image::new(64, 32).unwrap();
+    let map = EnvMap::new(Layout::LatLong, img).unwrap();
+    for method in [shlight_maps::project::Method::PerTexel, shlight_maps::project::Method::Separable] {
+        let yes = || true;
+        let e = shlight_maps::project(&map, &ProjectOptions { lmax: 4, method, cancelled: Some(&yes), ..Default::default() }).unwrap_err();
+        assert!(matches!(e, MapError::Interrupted), "{e}");
+        let no = || false;
+        assert!(shlight_maps::project(&map, &ProjectOptions { lmax: 4, method, cancelled: Some(&no), ..Default::default() }).is_ok());
     }
 }

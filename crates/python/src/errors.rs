@@ -62,6 +62,7 @@ impl From<shlight_maps::MapError> for Error {
     fn from(e: shlight_maps::MapError) -> Self {
         match &e {
             shlight_maps::MapError::Io { source, .. } => Error(io_error(source.kind(), &e)),
+            shlight_maps::MapError::Interrupted => Error(interrupted()),
             _ => Error(value_error(e)),
         }
     }

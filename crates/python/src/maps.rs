@@ -59,6 +59,14 @@ fn texel_error(name: &str, e: MapError) -> Error {
     Error(value_error(format!("{name}: {}", e.to_string().replace("pass --sanitize", "pass sanitize=True"))))
 }
 
+/// A projection failure: KeyboardInterrupt when cancelled, else a ValueError naming the input.
+fn projection_error(name: &str, e: MapError) -> Error {
+    match e {
+        MapError::Interrupted => Error(crate::errors::interrupted()),
+        e => Error(value_error(format!("{name}: {e}"))),
+    }
+}
+
 /// Issue the CLI's stderr report of a sanitized map as a Python warning.
 fn warn_sanitized(py: Python<'_>, name: &str, rep: &SanitizeReport) -> PyResult<()> {
     if let Some(msg) = rep.message(name, "sanitize=True") {
@@ -258,8 +266,9 @@ fn project<'py>(
         let rep = check_texels(&mut map, sanitize).map_err(|e| texel_error("image", e))?;
         ticker.start("projecting", progress_total(&map) as u64);
         let cb = |rows: usize| ticker.add(rows as u64);
-        let opts = ProjectOptions { lmax, rotation, method, progress: Some(&cb) };
-        let c = shlight_maps::project(&map, &opts).map_err(|e| Error(value_error(format!("image: {e}"))))?;
+        let cancelled = || ticker.is_cancelled();
+        let opts = ProjectOptions { lmax, rotation, method, progress: Some(&cb), cancelled: Some(&cancelled) };
+        let c = shlight_maps::project(&map, &opts).map_err(|e| projection_error("image", e))?;
         Ok((apply_window(c, window.as_ref())?, rep))
     })?;
     warn_sanitized(py, "image", &rep)?;
@@ -301,8 +310,9 @@ fn project_file<'py>(
         ticker.add(1);
         ticker.start("projecting", progress_total(&map) as u64);
         let cb = |rows: usize| ticker.add(rows as u64);
-        let opts = ProjectOptions { lmax, rotation, method, progress: Some(&cb) };
-        let c = shlight_maps::project(&map, &opts).map_err(|e| Error(value_error(format!("{name}: {e}"))))?;
+        let cancelled = || ticker.is_cancelled();
+        let opts = ProjectOptions { lmax, rotation, method, progress: Some(&cb), cancelled: Some(&cancelled) };
+        let c = shlight_maps::project(&map, &opts).map_err(|e| projection_error(&name, e))?;
         Ok((apply_window(c, window.as_ref())?, rep))
     })?;
     warn_sanitized(py, &name, &rep)?;

@@ -137,7 +137,7 @@ pub fn run(a: Args) -> Result<()> {
             b.inc(rows as u64);
         }
     };
-    let opts = ProjectOptions { lmax: a.lmax, rotation, method, progress: Some(&cb) };
+    let opts = ProjectOptions { lmax: a.lmax, rotation, method, progress: Some(&cb), cancelled: None };
     let coeffs = shlight_maps::project(&map, &opts).map_err(|e| anyhow!("{}: {e}", a.map.name()))?;
     if let Some(b) = &bar {
         b.finish_and_clear();
