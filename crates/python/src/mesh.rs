@@ -108,30 +108,15 @@ fn from_raw(b: &[u8]) -> Result<Mesh> {
         return Err(bad(&format!("{} bytes, the header needs {need}", b.len())));
     }
     let (nv, nt) = (nv as usize, nt as usize);
-    let mut off = 32;
-    let mut f3 = |count: usize| -> Vec<[f32; 3]> {
-        let v = b[off..off + 12 * count]
-            .chunks_exact(12)
-            .map(|c| std::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().expect("4 bytes"))))
-            .collect();
-        off += 12 * count;
-        v
-    };
-    let positions = f3(nv);
-    let normals = f3(nv);
-    let triangles: Vec<[u32; 3]> = b[32 + 24 * nv..32 + 24 * nv + 12 * nt]
-        .chunks_exact(12)
-        .map(|c| std::array::from_fn(|k| u32::from_le_bytes(c[4 * k..4 * k + 4].try_into().expect("4 bytes"))))
-        .collect();
-    let mut off2 = 32 + 24 * nv + 12 * nt;
-    let albedo = has_albedo.then(|| {
-        let v: Vec<[f32; 3]> = b[off2..off2 + 12 * nv]
-            .chunks_exact(12)
-            .map(|c| std::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().expect("4 bytes"))))
-            .collect();
-        off2 += 12 * nv;
-        v
+    // The blocks in file order: positions, normals, triangles, albedo (f32 or u32 triples).
+    let triples = |start: usize, count: usize| b[start..start + 12 * count].chunks_exact(12).map(|c| -> [[u8; 4]; 3] {
+        std::array::from_fn(|k| c[4 * k..4 * k + 4].try_into().expect("4 bytes"))
     });
+    let f3 = |start: usize, count: usize| -> Vec<[f32; 3]> { triples(start, count).map(|t| t.map(f32::from_le_bytes)).collect() };
+    let positions = f3(32, nv);
+    let normals = f3(32 + 12 * nv, nv);
+    let triangles: Vec<[u32; 3]> = triples(32 + 24 * nv, nt).map(|t| t.map(u32::from_le_bytes)).collect();
+    let albedo = has_albedo.then(|| f3(32 + 24 * nv + 12 * nt, nv));
     if nt == 0 || triangles.iter().flatten().any(|&i| i as usize >= nv) {
         return Err(bad("no triangles, or a triangle index out of range"));
     }

@@ -410,17 +410,14 @@ fn _bake_combine<'py>(
         .map(|(k, p)| p.cast_into::<PyBytes>().map_err(|_| PyValueError::new_err(format!("parts[{k}]: expected bytes from _bake_diffuse_range"))))
         .collect::<PyResult<_>>()?;
     let blobs: Vec<&[u8]> = held.iter().map(|b| b.as_bytes()).collect();
-    let channels = match &ro.albedo {
-        Albedo::Mesh => 3,
-        Albedo::Constant(v) => v.len(),
-    };
     let total = run_long(py, progress, threads, |ticker| {
         let parts = blobs.iter().map(|b| DiffusePart::from_bytes(b)).collect::<std::result::Result<Vec<_>, _>>()?;
         let (total, _) = shlight_transfer::combine_diffuse(&m.inner, &ro, parts, ticker, &mut BakeStats::default())?;
         Ok(total)
     })?;
-    let nv = m.inner.positions.len();
-    arrays::to_numpy_f32(py, total, &[nv, channels, (ro.lmax + 1) * (ro.lmax + 1)])
+    let (nv, n) = (m.inner.positions.len(), (ro.lmax + 1) * (ro.lmax + 1));
+    let channels = total.len() / (nv * n);
+    arrays::to_numpy_f32(py, total, &[nv, channels, n])
 }
 
 /// One range of the glossy pass, float32 (end-start, glossy_channels, n, n); for shlight.distributed.
