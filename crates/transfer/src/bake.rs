@@ -15,10 +15,16 @@
 //!   The hits are found once (closest hit, in the same pass as `T⁰`) and folded into a sparse
 //!   gather matrix `W` (per vertex p, the merged list of (vertex q, Σ w_k β_q / π)), so every
 //!   bounce is `T^b = diag(ρ) W T^{b−1}`, channel by channel; nothing is traced twice.
-//! * **Back faces**: a ray that hits a triangle from behind (`n_g·s > 0`, n_g the geometric normal
-//!   `(p1−p0)×(p2−p0)`) is blocked (it counts as an occluder) and **reflects nothing**: back sides
-//!   of an oriented mesh are inside the object, and the transfer stored at the front side's vertices
-//!   says nothing about light leaving the back.
+//! * **Back faces** ([`BackFaces`], `BakeOptions::backfaces`): a ray that hits a triangle from
+//!   behind (`n_g·s > 0`, n_g the geometric normal `(p1−p0)×(p2−p0)`) is blocked either way (it
+//!   counts as an occluder). With [`BackFaces::Black`] it **reflects nothing** (back sides of a
+//!   closed oriented mesh are inside the object). With [`BackFaces::TwoSided`] every vertex has a
+//!   second, back-side transfer `T̃_p`, baked exactly as the front one over the hemisphere about
+//!   `−N` from `P − εN` (its own stream `Rng::stream(seed ^ BACK_STREAM_SALT, v)`), and a ray
+//!   that meets a triangle from behind gathers the **back** sides of its corners: the gather
+//!   runs over `2V` nodes (front q, back `V + q`), `T^b = diag(ρ) W T^{b−1}` as before, so a
+//!   back side lit through a hole of an open mesh is lit as the path tracer lights it (same
+//!   albedo both sides). The `.prt` stores the back block after the front one (flag bit 3).
 //! * **Glossy** (Sloan 2002): `M_ij = ∫ y_i(s) V(s) y_j(s) ds` over the whole sphere (uniform
 //!   stratified set, `w_k = 4π/N_s`); with interreflection the blocked directions add the diffuse
 //!   exit radiance of the hit point: `M_ij += Σ_{k blocked, front} w_k y_i(s_k) T̄_j(hit_k)`, where
@@ -31,11 +37,12 @@
 //!
 //! # Determinism
 //! Vertex v draws its directions from `Rng::stream(seed, v)` (glossy: `Rng::stream(seed ^
-//! GLOSSY_STREAM_SALT, v)`); every sum runs in a fixed order inside one vertex; chunks of vertices
+//! GLOSSY_STREAM_SALT, v)`, back side: `Rng::stream(seed ^ BACK_STREAM_SALT, v)`); every sum runs in a fixed order inside one vertex; chunks of vertices
 //! are concatenated in order. The same inputs and seed give bit-identical output on any number of
 //! threads.
 use crate::error::TransferError;
-use crate::format::{check_finite, mesh_hash, Mode, PrtFile, PrtHeader, FLAG_GLOSSY_INTERREFLECTED, FLAG_MESH_ALBEDO, FLAG_WELDED};
+pub use crate::format::BackFaces;
+use crate::format::{check_finite, mesh_hash, Mode, PrtFile, PrtHeader, FLAG_GLOSSY_INTERREFLECTED, FLAG_MESH_ALBEDO, FLAG_TWO_SIDED, FLAG_WELDED};
 use crate::progress::Progress;
 use crate::sampling::{cosine_hemisphere, uniform_sphere, GLOSSY_STREAM_SALT};
 use crate::{MAX_GLOSSY_LMAX, MAX_LMAX, MAX_SAMPLES};
@@ -91,7 +98,14 @@ pub struct BakeOptions {
     pub keep_bounces: bool,
     /// Recorded in the header: the mesh was welded when loaded.
     pub welded: bool,
+    /// What a ray meeting a triangle from behind gathers (see the module docs). The library's
+    /// default is [`BackFaces::Black`], the behaviour of every bake before the option; the
+    /// command line and Python default to two-sided.
+    pub backfaces: BackFaces,
 }
+
+/// Salt of the back sides' direction streams (two-sided bakes).
+pub const BACK_STREAM_SALT: u64 = 0xB5C4_F00D_2E1D_ED00;
 
 impl Default for BakeOptions {
     fn default() -> Self {
@@ -108,6 +122,7 @@ impl Default for BakeOptions {
             ray_offset: None,
             keep_bounces: false,
             welded: false,
+            backfaces: BackFaces::Black,
         }
     }
 }
@@ -211,7 +226,7 @@ pub fn check_options(mesh: &Mesh, o: &BakeOptions) -> Result<(usize, usize, usiz
     }
     let n = (o.lmax + 1) * (o.lmax + 1);
     let gc = if o.glossy { if o.mode == Mode::Interreflected { channels } else { 1 } } else { 0 };
-    let bytes = mesh.positions.len() as f64 * 4.0 * (gc * n * n + channels * n * (3 + o.bounces.min(1))) as f64;
+    let bytes = mesh.positions.len() as f64 * 4.0 * (gc * n * n + o.backfaces.sides() * channels * n * (3 + o.bounces.min(1))) as f64;
     if bytes > 16.0 * (1u64 << 30) as f64 {
         return Err(TransferError::new(format!(
             "the transfer would need {:.1} GiB of memory; lower --lmax or drop --glossy",
@@ -250,14 +265,16 @@ impl<'a> AlbedoOf<'a> {
     }
 }
 
-/// The diffuse direction set of vertex `v`: directions and weights `w_k` (see the module docs).
-fn diffuse_set(v: usize, n: [f32; 3], o: &BakeOptions, ns: usize, dirs: &mut Vec<[f32; 3]>, w: &mut Vec<f32>) {
+/// The diffuse direction set of vertex `v` about `n`: directions and weights `w_k` (see the
+/// module docs); stratified sets draw from `Rng::stream(stream_seed, v)`.
+#[allow(clippy::too_many_arguments)]
+fn diffuse_set(v: usize, n: [f32; 3], o: &BakeOptions, stream_seed: u64, ns: usize, dirs: &mut Vec<[f32; 3]>, w: &mut Vec<f32>) {
     dirs.clear();
     w.clear();
     match &o.sampler {
         Sampler::Stratified => {
             dirs.resize(ns, [0.0; 3]);
-            cosine_hemisphere(n, &mut Rng::stream(o.seed, v as u64), dirs);
+            cosine_hemisphere(n, &mut Rng::stream(stream_seed, v as u64), dirs);
             w.resize(ns, PI / ns as f32);
         }
         Sampler::Rule(r) => {
@@ -355,11 +372,11 @@ impl Scratch {
 }
 
 struct DiffuseChunk {
-    /// `(1/π) Σ w V y_i` per vertex (albedo not applied).
-    g: Vec<f32>,
-    /// Gather rows (interreflected), concatenated, and each row's length.
-    entries: Vec<(u32, f32)>,
-    lens: Vec<u32>,
+    /// Per side (front, back): `(1/π) Σ w V y_i` per vertex (albedo not applied).
+    g: [Vec<f32>; 2],
+    /// Per side: gather rows (interreflected), concatenated, and each row's length.
+    entries: [Vec<(u32, f32)>; 2],
+    lens: [Vec<u32>; 2],
     blocked: u64,
     back: u64,
     rays: u64,
@@ -394,11 +411,15 @@ pub struct DiffusePart {
     pub lmax: usize,
     /// Baked in interreflected mode: the part carries gather rows.
     pub interreflected: bool,
-    /// `(1/π) Σ_k w_k V(s_k) y_i(s_k)` per vertex of the range, `(end − start) × (lmax+1)²`
-    /// (the albedo is not applied yet).
+    /// Baked [`BackFaces::TwoSided`]: every block holds the range's front sides, then its back
+    /// sides.
+    pub two_sided: bool,
+    /// `(1/π) Σ_k w_k V(s_k) y_i(s_k)` per vertex of the range, `sides × (end − start) ×
+    /// (lmax+1)²` (the albedo is not applied yet).
     pub g: Vec<f32>,
-    /// Interreflected mode: each vertex's gather row length, then the rows concatenated as
-    /// (vertex q of the whole mesh, Σ w_k β_q / π). Empty otherwise.
+    /// Interreflected mode: each (side, vertex)'s gather row length, then the rows concatenated
+    /// as (node q of the whole mesh: vertex q's front, or `vertices + q` for its back; Σ w_k β_q / π).
+    /// Empty otherwise.
     pub gather_lens: Vec<u32>,
     pub gather: Vec<(u32, f32)>,
     /// Rays traced, rays that hit something, rays that hit a back face.
@@ -408,15 +429,18 @@ pub struct DiffusePart {
 }
 
 const PART_MAGIC: &[u8; 8] = b"SHLDPRT1";
+/// The magic of a two-sided part (the same layout with both sides in every block).
+const PART_MAGIC_TWO_SIDED: &[u8; 8] = b"SHLDPRT2";
 
 impl DiffusePart {
 
     /// A compact little-endian encoding (for shipping a part between processes):
-    /// magic, then u64 start, end, lmax, rays, blocked, back, has-gather (0/1), gather length,
-    /// then g (f32), gather_lens (u32, when has-gather), gather (u32, f32 pairs).
+    /// magic (`SHLDPRT1`, or `SHLDPRT2` for a two-sided part), then u64 start, end, lmax, rays,
+    /// blocked, back, has-gather (0/1), gather length, then g (f32), gather_lens (u32, when
+    /// has-gather), gather (u32, f32 pairs).
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut b = Vec::with_capacity(72 + self.g.len() * 4 + self.gather_lens.len() * 4 + self.gather.len() * 8);
-        b.extend_from_slice(PART_MAGIC);
+        b.extend_from_slice(if self.two_sided { PART_MAGIC_TWO_SIDED } else { PART_MAGIC });
         for v in [self.start as u64, self.end as u64, self.lmax as u64, self.rays, self.blocked, self.back, self.interreflected as u64, self.gather.len() as u64] {
             b.extend_from_slice(&v.to_le_bytes());
         }
@@ -432,9 +456,11 @@ impl DiffusePart {
     /// Decode [`DiffusePart::to_bytes`], checking every size against the bytes present.
     pub fn from_bytes(b: &[u8]) -> Result<DiffusePart, TransferError> {
         let bad = |what: &str| TransferError::new(format!("not a diffuse bake part: {what}"));
-        if b.len() < 72 || &b[..8] != PART_MAGIC {
+        if b.len() < 72 || (&b[..8] != PART_MAGIC && &b[..8] != PART_MAGIC_TWO_SIDED) {
             return Err(bad("bad magic or too short"));
         }
+        let two_sided = &b[..8] == PART_MAGIC_TWO_SIDED;
+        let sides = if two_sided { 2u64 } else { 1 };
         let u = |i: usize| u64::from_le_bytes(b[8 + 8 * i..16 + 8 * i].try_into().expect("8 bytes"));
         let (start, end, lmax, rays, blocked, back, has_gather, ng) = (u(0), u(1), u(2), u(3), u(4), u(5), u(6), u(7));
         if end < start || end > u32::MAX as u64 {
@@ -447,7 +473,7 @@ impl DiffusePart {
             return Err(bad(&format!("bad gather flag {has_gather} (with {ng} gather entries)")));
         }
         let with_gather = has_gather == 1;
-        let nv = end - start;
+        let nv = (end - start) * sides;
         let n = (lmax + 1) * (lmax + 1);
         let rest = (b.len() - 72) as u128;
         let need = (nv as u128) * (n as u128) * 4 + if with_gather { nv as u128 * 4 + ng as u128 * 8 } else { 0 };
@@ -478,7 +504,7 @@ impl DiffusePart {
         if let Some(k) = gather.iter().position(|&(_, w)| !w.is_finite()) {
             return Err(bad(&format!("gather weight {k} is {}", gather[k].1)));
         }
-        Ok(DiffusePart { start: start as usize, end: end as usize, lmax: lmax as usize, interreflected: with_gather, g, gather_lens, gather, rays, blocked, back })
+        Ok(DiffusePart { start: start as usize, end: end as usize, lmax: lmax as usize, interreflected: with_gather, two_sided, g, gather_lens, gather, rays, blocked, back })
     }
 }
 
@@ -502,18 +528,37 @@ pub fn bake_diffuse_range(
     progress: &dyn Progress,
 ) -> Result<DiffusePart, TransferError> {
     let (_, _, ns) = check_options(mesh, o)?;
-    check_range(mesh.positions.len(), &range)?;
+    let nv = mesh.positions.len();
+    check_range(nv, &range)?;
     let n = (o.lmax + 1) * (o.lmax + 1);
     let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
     let interreflect = o.mode == Mode::Interreflected;
+    let two_sided = o.backfaces == BackFaces::TwoSided;
+    let sides = o.backfaces.sides();
     let (r0, r1) = (range.start, range.end);
-    let mut part = DiffusePart { start: r0, end: r1, lmax: o.lmax, interreflected: interreflect, g: vec![0.0; (r1 - r0) * n], gather_lens: Vec::new(), gather: Vec::new(), rays: 0, blocked: 0, back: 0 };
+    let mut part = DiffusePart {
+        start: r0,
+        end: r1,
+        lmax: o.lmax,
+        interreflected: interreflect,
+        two_sided,
+        g: vec![0.0; sides * (r1 - r0) * n],
+        gather_lens: Vec::new(),
+        gather: Vec::new(),
+        rays: 0,
+        blocked: 0,
+        back: 0,
+    };
     if o.mode == Mode::Unshadowed {
-        // Exact: (1/π) Â_l y_i(N).
+        // Exact: (1/π) Â_l y_i(±N) (the back side's normal is −N).
         let a = clamped_cosine_factors(o.lmax);
-        part.g.par_chunks_mut(n).zip(mesh.normals[r0..r1].par_iter()).for_each(|(gv, nrm)| {
+        let m = r1 - r0;
+        part.g.par_chunks_mut(n).enumerate().for_each(|(k, gv)| {
+            let (side, v) = (k / m, r0 + k % m);
+            let sign = if side == 0 { 1.0 } else { -1.0 };
+            let nrm = mesh.normals[v];
             let mut y = vec![0.0f64; n];
-            eval_basis(o.lmax, [nrm[0] as f64, nrm[1] as f64, nrm[2] as f64], &mut y).expect("lmax checked");
+            eval_basis(o.lmax, [sign * nrm[0] as f64, sign * nrm[1] as f64, sign * nrm[2] as f64], &mut y).expect("lmax checked");
             for l in 0..=o.lmax {
                 for i in l * l..(l + 1) * (l + 1) {
                     gv[i] = (a[l] / std::f64::consts::PI * y[i]) as f32;
@@ -523,78 +568,88 @@ pub fn bake_diffuse_range(
         return Ok(part);
     }
     let tri_normals: Vec<[f32; 3]> = if interreflect { (0..mesh.triangles.len()).map(|t| mesh.geometric_normal(t)).collect() } else { Vec::new() };
-    progress.stage("diffuse rays", ((r1 - r0) * ns) as u64, "rays");
+    progress.stage("diffuse rays", (sides * (r1 - r0) * ns) as u64, "rays");
     let chunks: Vec<DiffuseChunk> = (0..(r1 - r0).div_ceil(CHUNK))
         .into_par_iter()
         .map_init(
             || Scratch::new(n),
             |s, ci| {
                 let (v0, v1) = (r0 + ci * CHUNK, (r0 + (ci + 1) * CHUNK).min(r1));
-                let mut out = DiffuseChunk { g: vec![0.0; (v1 - v0) * n], entries: Vec::new(), lens: Vec::new(), blocked: 0, back: 0, rays: 0 };
+                let mut out = DiffuseChunk { g: [Vec::new(), Vec::new()], entries: [Vec::new(), Vec::new()], lens: [Vec::new(), Vec::new()], blocked: 0, back: 0, rays: 0 };
                 if progress.cancelled() {
                     return out;
                 }
-                for v in v0..v1 {
-                    let nrm = mesh.normals[v];
-                    diffuse_set(v, nrm, o, ns, &mut s.dirs, &mut s.w);
-                    make_rays(mesh.positions[v], nrm, &s.dirs, eps, &mut s.rays);
-                    let k = s.rays.len();
-                    out.rays += k as u64;
-                    s.acc.iter_mut().for_each(|a| *a = 0.0);
-                    s.row.clear();
-                    s.trace(tracer, interreflect);
-                    for j in 0..k {
-                        let d = s.dirs[j];
-                        let blocked = if interreflect {
-                            if let Some(h) = s.hits[j] {
-                                let t = h.triangle as usize;
-                                if dot3(tri_normals[t], d) < 0.0 {
-                                    let wk = s.w[j] / PI;
-                                    let tri = mesh.triangles[t];
-                                    s.row.push((tri[0], wk * (1.0 - h.u - h.v)));
-                                    s.row.push((tri[1], wk * h.u));
-                                    s.row.push((tri[2], wk * h.v));
+                for side in 0..sides {
+                    out.g[side] = vec![0.0; (v1 - v0) * n];
+                    // The back side: the hemisphere about −N, from P − εN, its own stream.
+                    let (sign, stream) = if side == 0 { (1.0f32, o.seed) } else { (-1.0f32, o.seed ^ BACK_STREAM_SALT) };
+                    for v in v0..v1 {
+                        let nrm = mesh.normals[v].map(|c| sign * c);
+                        diffuse_set(v, nrm, o, stream, ns, &mut s.dirs, &mut s.w);
+                        make_rays(mesh.positions[v], nrm, &s.dirs, eps, &mut s.rays);
+                        let k = s.rays.len();
+                        out.rays += k as u64;
+                        s.acc.iter_mut().for_each(|a| *a = 0.0);
+                        s.row.clear();
+                        s.trace(tracer, interreflect);
+                        for j in 0..k {
+                            let d = s.dirs[j];
+                            let blocked = if interreflect {
+                                if let Some(h) = s.hits[j] {
+                                    let t = h.triangle as usize;
+                                    let front = dot3(tri_normals[t], d) < 0.0;
+                                    if !front {
+                                        out.back += 1;
+                                    }
+                                    // A front hit gathers the corners' front sides; a back hit
+                                    // their back sides (two-sided) or nothing (black).
+                                    if front || two_sided {
+                                        let base = if front { 0 } else { nv as u32 };
+                                        let wk = s.w[j] / PI;
+                                        let tri = mesh.triangles[t];
+                                        s.row.push((base + tri[0], wk * (1.0 - h.u - h.v)));
+                                        s.row.push((base + tri[1], wk * h.u));
+                                        s.row.push((base + tri[2], wk * h.v));
+                                    }
+                                    true
                                 } else {
-                                    out.back += 1;
+                                    false
                                 }
-                                true
                             } else {
-                                false
-                            }
-                        } else {
-                            s.occ[j]
-                        };
-                        if blocked {
-                            out.blocked += 1;
-                        } else {
-                            s.vis.push(d);
-                            s.visw.push(s.w[j]);
-                        }
-                    }
-                    // Σ w_k y(s_k) over the unblocked directions: the basis of all of them
-                    // at once (SIMD across directions), then weighted column sums in f32
-                    // blocks of 64 rows added into f64.
-                    let kv = s.vis.len();
-                    s.ybatch.resize(kv * n, 0.0);
-                    eval_basis_batch_serial(o.lmax, &s.vis, &mut s.ybatch).expect("lmax checked");
-                    for (rows, ws) in s.ybatch.chunks(64 * n).zip(s.visw.chunks(64)) {
-                        s.acc32.iter_mut().for_each(|a| *a = 0.0);
-                        for (row, &wk) in rows.chunks_exact(n).zip(ws) {
-                            for (a, y) in s.acc32.iter_mut().zip(row) {
-                                *a += wk * y;
+                                s.occ[j]
+                            };
+                            if blocked {
+                                out.blocked += 1;
+                            } else {
+                                s.vis.push(d);
+                                s.visw.push(s.w[j]);
                             }
                         }
-                        for (a, b) in s.acc.iter_mut().zip(&s.acc32) {
-                            *a += *b as f64;
+                        // Σ w_k y(s_k) over the unblocked directions: the basis of all of them
+                        // at once (SIMD across directions), then weighted column sums in f32
+                        // blocks of 64 rows added into f64.
+                        let kv = s.vis.len();
+                        s.ybatch.resize(kv * n, 0.0);
+                        eval_basis_batch_serial(o.lmax, &s.vis, &mut s.ybatch).expect("lmax checked");
+                        for (rows, ws) in s.ybatch.chunks(64 * n).zip(s.visw.chunks(64)) {
+                            s.acc32.iter_mut().for_each(|a| *a = 0.0);
+                            for (row, &wk) in rows.chunks_exact(n).zip(ws) {
+                                for (a, y) in s.acc32.iter_mut().zip(row) {
+                                    *a += wk * y;
+                                }
+                            }
+                            for (a, b) in s.acc.iter_mut().zip(&s.acc32) {
+                                *a += *b as f64;
+                            }
                         }
-                    }
-                    let gv = &mut out.g[(v - v0) * n..(v - v0 + 1) * n];
-                    for (gi, a) in gv.iter_mut().zip(&s.acc) {
-                        *gi = (a / std::f64::consts::PI) as f32;
-                    }
-                    if interreflect {
-                        let len = merge_row(&mut s.row, &mut out.entries);
-                        out.lens.push(len);
+                        let gv = &mut out.g[side][(v - v0) * n..(v - v0 + 1) * n];
+                        for (gi, a) in gv.iter_mut().zip(&s.acc) {
+                            *gi = (a / std::f64::consts::PI) as f32;
+                        }
+                        if interreflect {
+                            let len = merge_row(&mut s.row, &mut out.entries[side]);
+                            out.lens[side].push(len);
+                        }
                     }
                 }
                 progress.advance(out.rays);
@@ -607,26 +662,32 @@ pub fn bake_diffuse_range(
         return Err(TransferError::interrupted());
     }
     if interreflect {
-        part.gather_lens.reserve(r1 - r0);
-        part.gather.reserve(chunks.iter().map(|c| c.entries.len()).sum());
+        part.gather_lens.reserve(sides * (r1 - r0));
+        part.gather.reserve(chunks.iter().map(|c| c.entries[0].len() + c.entries[1].len()).sum());
     }
-    for (ci, c) in chunks.into_iter().enumerate() {
-        let v0 = ci * CHUNK;
-        part.g[v0 * n..v0 * n + c.g.len()].copy_from_slice(&c.g);
+    for side in 0..sides {
+        let mut v0 = side * (r1 - r0) * n;
+        for c in &chunks {
+            part.g[v0..v0 + c.g[side].len()].copy_from_slice(&c.g[side]);
+            v0 += c.g[side].len();
+            if interreflect {
+                part.gather_lens.extend_from_slice(&c.lens[side]);
+                part.gather.extend_from_slice(&c.entries[side]);
+            }
+        }
+    }
+    for c in &chunks {
         part.blocked += c.blocked;
         part.back += c.back;
         part.rays += c.rays;
-        if interreflect {
-            part.gather_lens.extend_from_slice(&c.lens);
-            part.gather.extend_from_slice(&c.entries);
-        }
     }
     Ok(part)
 }
 
 /// The whole mesh's diffuse transfer from its diffuse parts (in any order; together they must
 /// tile `0..vertices` exactly): `T⁰ = ρ g`, then the bounces `T^b = diag(ρ) W T^{b−1}`.
-/// Returns the total transfer `[vertex][channel][coeff]`, and `T⁰ … T^B` when `o.keep_bounces`.
+/// Returns the total transfer `[side][vertex][channel][coeff]` (one side unless two-sided), and
+/// `T⁰ … T^B` (the same layout) when `o.keep_bounces`.
 /// Fills the diffuse counters and the bounce timings of `stats`.
 pub fn combine_diffuse(
     mesh: &Mesh,
@@ -639,6 +700,9 @@ pub fn combine_diffuse(
     let nv = mesh.positions.len();
     let n = (o.lmax + 1) * (o.lmax + 1);
     let interreflect = o.mode == Mode::Interreflected;
+    let sides = o.backfaces.sides();
+    // Nodes: vertex q's front side is node q, its back side (two-sided) node nv + q.
+    let nodes = sides * nv;
     parts.sort_by_key(|p| (p.start, p.end));
     let mut next_vertex = 0;
     for p in &parts {
@@ -646,15 +710,22 @@ pub fn combine_diffuse(
         if p.start != next_vertex {
             return Err(bad(format!("the parts do not tile the mesh's vertices (expected one starting at {next_vertex})")));
         }
-        if p.lmax != o.lmax || p.g.len() != (p.end - p.start) * n {
+        if p.two_sided != (sides == 2) {
+            return Err(bad(format!(
+                "baked {}, the options say back faces {}",
+                if p.two_sided { "two-sided" } else { "with black back faces" },
+                o.backfaces.name()
+            )));
+        }
+        if p.lmax != o.lmax || p.g.len() != sides * (p.end - p.start) * n {
             return Err(bad(format!("baked at lmax {}, the options say {}", p.lmax, o.lmax)));
         }
-        let want_rows = if interreflect { p.end - p.start } else { 0 };
+        let want_rows = if interreflect { sides * (p.end - p.start) } else { 0 };
         if p.interreflected != interreflect || p.gather_lens.len() != want_rows || p.gather_lens.iter().map(|&l| l as usize).sum::<usize>() != p.gather.len() {
             return Err(bad("its gather rows do not fit the options' mode".into()));
         }
-        if p.gather.iter().any(|&(q, _)| q as usize >= nv) {
-            return Err(bad(format!("a gather row names a vertex outside 0..{nv}")));
+        if p.gather.iter().any(|&(q, _)| q as usize >= nodes) {
+            return Err(bad(format!("a gather row names a node outside 0..{nodes}")));
         }
         next_vertex = p.end;
     }
@@ -662,25 +733,35 @@ pub fn combine_diffuse(
         return Err(TransferError::new(format!("the diffuse parts cover vertices 0..{next_vertex} of 0..{nv}")));
     }
     let albedo = AlbedoOf::new(mesh, o);
-    let mut g = vec![0.0f32; nv * n];
+    let mut g = vec![0.0f32; nodes * n];
     let mut gather_off: Vec<usize> = Vec::new();
     let mut gather: Vec<(u32, f32)> = Vec::new();
     let (mut blocked, mut back, mut rays) = (0u64, 0u64, 0u64);
     if interreflect {
-        gather_off.reserve(nv + 1);
+        gather_off.reserve(nodes + 1);
         gather_off.push(0);
         gather.reserve(parts.iter().map(|p| p.gather.len()).sum());
     }
-    for p in parts {
-        g[p.start * n..p.end * n].copy_from_slice(&p.g);
+    for p in &parts {
         blocked += p.blocked;
         back += p.back;
         rays += p.rays;
-        if interreflect {
-            for len in &p.gather_lens {
-                gather_off.push(gather_off.last().copied().unwrap_or(0) + *len as usize);
+    }
+    // Node order: every part's front rows, then every part's back rows.
+    for side in 0..sides {
+        for p in &parts {
+            let m = p.end - p.start;
+            let at = side * nv + p.start;
+            g[at * n..(at + m) * n].copy_from_slice(&p.g[side * m * n..(side + 1) * m * n]);
+            if interreflect {
+                let lens = &p.gather_lens[side * m..(side + 1) * m];
+                let first: usize = p.gather_lens[..side * m].iter().map(|&l| l as usize).sum();
+                let count: usize = lens.iter().map(|&l| l as usize).sum();
+                for len in lens {
+                    gather_off.push(gather_off.last().copied().unwrap_or(0) + *len as usize);
+                }
+                gather.extend_from_slice(&p.gather[first..first + count]);
             }
-            gather.extend_from_slice(&p.gather);
         }
     }
     stats.diffuse_rays = rays;
@@ -688,12 +769,12 @@ pub fn combine_diffuse(
     stats.back_face_fraction = back as f64 / rays.max(1) as f64;
     stats.gather_entries = gather.len();
 
-    // T⁰ = ρ g per channel.
+    // T⁰ = ρ g per channel (node v is vertex v % nv's front or back side, one albedo for both).
     let row = channels * n;
-    let mut bounce = vec![0.0f32; nv * row];
+    let mut bounce = vec![0.0f32; nodes * row];
     bounce.par_chunks_mut(row).enumerate().for_each(|(v, t)| {
         for c in 0..channels {
-            let rho = albedo.get(v, c);
+            let rho = albedo.get(v % nv, c);
             for i in 0..n {
                 t[c * n + i] = rho * g[v * n + i];
             }
@@ -706,9 +787,9 @@ pub fn combine_diffuse(
     // ---- Bounces: T^b = diag(ρ) W T^{b−1}, gathering the previous bounce only. ----
     for b in 1..=o.bounces {
         let tb = Instant::now();
-        progress.stage(&format!("bounce {b}"), nv as u64, "vertices");
+        progress.stage(&format!("bounce {b}"), nodes as u64, "vertices");
         let prev = bounce;
-        let mut next = vec![0.0f32; nv * row];
+        let mut next = vec![0.0f32; nodes * row];
         next.par_chunks_mut(CHUNK * row).enumerate().for_each(|(ci, block)| {
             let mut acc = vec![0.0f32; row];
             for (k, t) in block.chunks_mut(row).enumerate() {
@@ -721,7 +802,7 @@ pub fn combine_diffuse(
                     }
                 }
                 for c in 0..channels {
-                    let rho = albedo.get(v, c);
+                    let rho = albedo.get(v % nv, c);
                     for i in 0..n {
                         t[c * n + i] = rho * acc[c * n + i];
                     }
@@ -769,15 +850,17 @@ pub fn bake_glossy_range(
     let n = (o.lmax + 1) * (o.lmax + 1);
     let row = channels * n;
     let interreflect = o.mode == Mode::Interreflected;
-    if interreflect && total_diffuse.len() != nv * row {
+    let sides = o.backfaces.sides();
+    if interreflect && total_diffuse.len() != sides * nv * row {
         return Err(TransferError::new(format!(
-            "the total diffuse transfer has {} floats, the mesh needs {} ({nv} vertices × {channels} channels × {n})",
+            "the total diffuse transfer has {} floats, the mesh needs {} ({sides} side(s) × {nv} vertices × {channels} channels × {n})",
             total_diffuse.len(),
-            nv * row
+            sides * nv * row
         )));
     }
     let eps = o.ray_offset.unwrap_or_else(|| mesh.bounds().ray_offset());
     let gc = if interreflect { channels } else { 1 };
+    let two_sided = sides == 2;
     let tri_normals: Vec<[f32; 3]> = if interreflect { (0..mesh.triangles.len()).map(|t| mesh.geometric_normal(t)).collect() } else { Vec::new() };
     let (r0, r1) = (range.start, range.end);
     progress.stage("glossy rays", ((r1 - r0) * ng) as u64, "rays");
@@ -811,15 +894,19 @@ pub fn bake_glossy_range(
                             s.visw.push(s.w[j]);
                         } else if let Some(h) = hit {
                             let t = h.triangle as usize;
-                            if dot3(tri_normals[t], d) < 0.0 {
-                                // Blocked by a front face: the hit's diffuse exit radiance.
+                            let front = dot3(tri_normals[t], d) < 0.0;
+                            if front || two_sided {
+                                // Blocked by a front face (or, two-sided, a back face): the
+                                // diffuse exit radiance of the side the ray met.
+                                let base = if front { 0 } else { nv };
                                 eval_basis(o.lmax, d, &mut s.y).expect("lmax checked");
                                 let wk = s.w[j] as f64;
                                 let tri = mesh.triangles[t];
                                 let bw = [1.0 - h.u - h.v, h.u, h.v];
                                 th.iter_mut().for_each(|x| *x = 0.0);
                                 for (corner, &bc) in tri.iter().zip(&bw) {
-                                    let src = &total_diffuse[*corner as usize * row..(*corner as usize + 1) * row];
+                                    let node = base + *corner as usize;
+                                    let src = &total_diffuse[node * row..(node + 1) * row];
                                     for (x, sv) in th.iter_mut().zip(src) {
                                         *x += bc * sv;
                                     }
@@ -904,6 +991,9 @@ pub fn assemble_prt(mesh: &Mesh, o: &BakeOptions, total_diffuse: Vec<f32>, gloss
     if o.glossy && interreflect {
         flags |= FLAG_GLOSSY_INTERREFLECTED;
     }
+    if o.backfaces == BackFaces::TwoSided {
+        flags |= FLAG_TWO_SIDED;
+    }
     let header = PrtHeader {
         lmax: o.lmax as u32,
         mode: o.mode,
@@ -975,7 +1065,7 @@ pub fn trace_throughput(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, st
             |s, vs| {
                 let (mut rays, mut blocked) = (0u64, 0u64);
                 for &v in vs {
-                    diffuse_set(v, mesh.normals[v], o, ns, &mut s.dirs, &mut s.w);
+                    diffuse_set(v, mesh.normals[v], o, o.seed, ns, &mut s.dirs, &mut s.w);
                     make_rays(mesh.positions[v], mesh.normals[v], &s.dirs, eps, &mut s.rays);
                     let k = s.rays.len();
                     rays += k as u64;

@@ -19,12 +19,14 @@
 //!     64 u64      mesh_hash (FNV-1a 64 of the positions as f32 LE then the triangles as u32 LE)
 //!     72 u32      sampler: 0 stratified (cosine-weighted hemisphere / uniform sphere), 1 a caller's rule
 //!     76 u32      flags: bit 0 albedo from the mesh's vertex colours, bit 1 mesh welded on load,
-//!                 bit 2 glossy matrices include interreflection
+//!                 bit 2 glossy matrices include interreflection, bit 3 two-sided back faces
+//!                 (see [`BackFaces`]; clear in files written before the policy existed: black)
 //!     80 f32      ray_offset (model units)
 //!     84 f32[3]   albedo (the constant albedo; unused channels and mesh albedo: 0)
 //!     96 u8[24]   reserved (zero)
 //!    120 u64      payload_hash (FNV-1a 64 of every byte after the header)
-//!    128          diffuse   f32[vertices][channels][n_coeffs]
+//!    128          diffuse   f32[sides][vertices][channels][n_coeffs]  (sides = 2 with bit 3:
+//!                           the front sides' transfer, then the back sides')
 //!                 normals   f32[vertices][3]          (unit vertex normals used by the bake)
 //!                 glossy    f32[vertices][glossy_channels][n_coeffs][n_coeffs]  (row i, column j)
 //! ```
@@ -91,6 +93,61 @@ impl std::str::FromStr for Mode {
 pub const FLAG_MESH_ALBEDO: u32 = 1;
 pub const FLAG_WELDED: u32 = 2;
 pub const FLAG_GLOSSY_INTERREFLECTED: u32 = 4;
+/// The transfer was baked with [`BackFaces::TwoSided`] and holds a back-side block.
+pub const FLAG_TWO_SIDED: u32 = 8;
+
+/// What a ray that meets a triangle from behind (`n_g·d > 0`, `n_g = (p1−p0)×(p2−p0)`) sees.
+///
+/// Shadows never depend on it: every face blocks light from either side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum BackFaces {
+    /// The back side reflects nothing: a back hit is black (in the bake's interreflection
+    /// gather, at primary hits, in the path tracer). Right for a closed, consistently oriented
+    /// mesh, whose back sides are inside; the behaviour of files written before the policy.
+    #[default]
+    Black,
+    /// Every surface has two sides, each a Lambertian reflector of the same albedo: a back hit is
+    /// shaded as a front hit with the shading and geometric normals flipped, with the back
+    /// side's own light (a second transfer vector per vertex, baked over the hemisphere about
+    /// `−N` from `P − εN`). What production renderers do for open scanned meshes.
+    TwoSided,
+}
+
+impl BackFaces {
+    pub const ALL: [BackFaces; 2] = [BackFaces::Black, BackFaces::TwoSided];
+
+    /// `"black"` or `"two-sided"` (the spelling of `--backfaces`).
+    pub fn name(self) -> &'static str {
+        match self {
+            BackFaces::Black => "black",
+            BackFaces::TwoSided => "two-sided",
+        }
+    }
+
+    /// Sides of transfer a bake stores per vertex: 1 (front) or 2 (front, then back).
+    pub fn sides(self) -> usize {
+        match self {
+            BackFaces::Black => 1,
+            BackFaces::TwoSided => 2,
+        }
+    }
+
+    /// The policy a header's flags record (bit 3 clear: black).
+    pub fn from_flags(flags: u32) -> BackFaces {
+        if flags & FLAG_TWO_SIDED != 0 {
+            BackFaces::TwoSided
+        } else {
+            BackFaces::Black
+        }
+    }
+}
+
+impl std::str::FromStr for BackFaces {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        BackFaces::ALL.into_iter().find(|b| b.name() == s).ok_or_else(|| format!("unknown back-face policy '{s}' (expected black or two-sided)"))
+    }
+}
 
 /// The header fields of a `.prt` file (see the module docs for the byte layout).
 #[derive(Clone, Debug, PartialEq)]
@@ -116,17 +173,21 @@ impl PrtHeader {
     pub fn n_coeffs(&self) -> usize {
         ((self.lmax + 1) * (self.lmax + 1)) as usize
     }
-    /// Length in f32 of each payload block: (diffuse, normals, glossy).
+    /// The back-face policy the transfer was baked with (flag bit 3).
+    pub fn backfaces(&self) -> BackFaces {
+        BackFaces::from_flags(self.flags)
+    }
+    /// Length in f32 of each payload block: (diffuse, both sides when two-sided; normals; glossy).
     pub fn block_lens(&self) -> (usize, usize, usize) {
         let v = self.vertices as usize;
         let n = self.n_coeffs();
-        (v * self.channels as usize * n, v * 3, v * self.glossy_channels as usize * n * n)
+        (self.backfaces().sides() * v * self.channels as usize * n, v * 3, v * self.glossy_channels as usize * n * n)
     }
     /// The total file size this header announces, `None` when it overflows a u64 (checked
     /// arithmetic: the fields come from a file).
     pub fn announced_bytes(&self) -> Option<u64> {
         let (v, c, g, n) = (self.vertices as u64, self.channels as u64, self.glossy_channels as u64, self.n_coeffs() as u64);
-        let diffuse = v.checked_mul(c)?.checked_mul(n)?;
+        let diffuse = v.checked_mul(c)?.checked_mul(n)?.checked_mul(self.backfaces().sides() as u64)?;
         let glossy = v.checked_mul(g)?.checked_mul(n)?.checked_mul(n)?;
         let floats = diffuse.checked_add(v.checked_mul(3)?)?.checked_add(glossy)?;
         floats.checked_mul(4)?.checked_add(HEADER_BYTES as u64)
@@ -407,11 +468,25 @@ impl PrtFile {
     pub fn channels(&self) -> usize {
         self.header.channels as usize
     }
-    /// The diffuse transfer vector of `vertex`, `channel`.
+    /// The diffuse transfer vector of `vertex`, `channel` (its front side).
     pub fn transfer(&self, vertex: usize, channel: usize) -> &[f32] {
         let n = self.n_coeffs();
         let o = (vertex * self.channels() + channel) * n;
         &self.diffuse[o..o + n]
+    }
+    /// The back side's diffuse transfer vector of `vertex`, `channel` (hemisphere about `−N`);
+    /// `None` unless the file is two-sided.
+    pub fn back_transfer(&self, vertex: usize, channel: usize) -> Option<&[f32]> {
+        if self.header.backfaces() != BackFaces::TwoSided {
+            return None;
+        }
+        let n = self.n_coeffs();
+        let o = ((self.vertices() + vertex) * self.channels() + channel) * n;
+        Some(&self.diffuse[o..o + n])
+    }
+    /// The front sides' diffuse transfer, `[vertex][channel][coefficient]`.
+    pub fn front_diffuse(&self) -> &[f32] {
+        &self.diffuse[..self.vertices() * self.channels() * self.n_coeffs()]
     }
     /// The glossy transfer matrix (row-major n×n) of `vertex`, glossy `channel`.
     pub fn glossy_matrix(&self, vertex: usize, channel: usize) -> &[f32] {
