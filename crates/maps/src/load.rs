@@ -9,12 +9,18 @@ use std::path::{Path, PathBuf};
 /// Read a map from one image file. `layout` None: detect it from the aspect ratio. A path
 /// containing `{face}` is a faces pattern (then `layout` must be None or faces).
 pub fn load_map(path: &Path, layout: Option<Layout>) -> Result<EnvMap, MapError> {
+    load_map_checked(path, layout).map(|(m, _)| m)
+}
+
+/// [`load_map`], also telling whether every texel of every image is known to be finite and
+/// non-negative ([`io::ReadImage::all_valid`]).
+fn load_map_checked(path: &Path, layout: Option<Layout>) -> Result<(EnvMap, bool), MapError> {
     let s = path.to_string_lossy();
     if s.contains("{face}") {
         if layout.is_some_and(|l| l != Layout::Faces) {
             return Err(MapError::Invalid(format!("{}: a {{face}} pattern is a faces layout, not {}", s, layout.unwrap())));
         }
-        return load_faces(&face_paths(&s)?);
+        return load_faces_checked(&face_paths(&s)?);
     }
     if layout == Some(Layout::Faces) {
         return Err(MapError::Invalid(format!(
@@ -22,12 +28,12 @@ pub fn load_map(path: &Path, layout: Option<Layout>) -> Result<EnvMap, MapError>
             path.display()
         )));
     }
-    let image = io::read_image(path)?;
+    let read = io::read_image_checked(path)?;
     let map = match layout {
-        Some(l) => EnvMap::new(l, image),
-        None => EnvMap::detect(image),
+        Some(l) => EnvMap::new(l, read.image),
+        None => EnvMap::detect(read.image),
     };
-    map.map_err(|e| e.with_file(path))
+    Ok((map.map_err(|e| e.with_file(path))?, read.all_valid))
 }
 
 /// Six face paths from `a,b,c,d,e,f` (OpenGL order +X −X +Y −Y +Z −Z) or a pattern in which
@@ -48,6 +54,11 @@ pub fn face_paths(spec: &str) -> Result<Vec<PathBuf>, MapError> {
 
 /// Read six face files.
 pub fn load_faces(paths: &[PathBuf]) -> Result<EnvMap, MapError> {
+    load_faces_checked(paths).map(|(m, _)| m)
+}
+
+/// [`load_faces`], also telling whether every texel is known to be finite and non-negative.
+fn load_faces_checked(paths: &[PathBuf]) -> Result<(EnvMap, bool), MapError> {
     if paths.len() != 6 {
         return Err(MapError::Invalid(format!("the faces layout needs 6 files, got {}", paths.len())));
     }
@@ -62,15 +73,18 @@ pub fn load_faces(paths: &[PathBuf]) -> Result<EnvMap, MapError> {
     // Checked after each file: a face of the wrong size (or a first face too large for six)
     // stops the reading before the next is decoded.
     let mut faces = Vec::with_capacity(6);
+    let mut all_valid = true;
     for p in paths {
-        faces.push(io::read_image(p)?);
+        let read = io::read_image_checked(p)?;
+        all_valid &= read.all_valid;
+        faces.push(read.image);
         EnvMap::check_faces(&faces).map_err(|e| match e {
             // Too large for six: the first face's size decides.
             e @ MapError::Size { .. } => e.with_file(&paths[0]),
             e => name_faces(e),
         })?;
     }
-    EnvMap::from_faces(faces).map_err(name_faces)
+    Ok((EnvMap::from_faces(faces).map_err(name_faces)?, all_valid))
 }
 
 /// The files a map is written to: `path` itself, or for the faces layout the six expansions of
@@ -107,8 +121,10 @@ pub fn encode_map(map: &EnvMap, path: &Path, opts: &WriteOptions) -> Result<Vec<
 /// `{face}`, or else `faces` (six files `px,nx,py,ny,pz,nz` or a `{face}` pattern; `layout` must
 /// then be None or faces). NaN/infinite and negative texels are an error naming the file (the
 /// face's file for six faces) unless `fix`, which zeroes them ([`sanitize`]) and reports how many.
+/// The check is the readers' own where they made it ([`io::ReadImage::all_valid`]), a pass of
+/// [`sanitize`] otherwise.
 pub fn load_input(input: Option<&Path>, faces: Option<&str>, layout: Option<Layout>, fix: bool) -> Result<(EnvMap, SanitizeReport), MapError> {
-    let (mut map, files) = match (faces, input) {
+    let ((mut map, all_valid), files) = match (faces, input) {
         (Some(_), Some(p)) => {
             return Err(MapError::Invalid(format!("give either an input file ({}) or --faces, not both", p.display())));
         }
@@ -118,14 +134,18 @@ pub fn load_input(input: Option<&Path>, faces: Option<&str>, layout: Option<Layo
                 return Err(MapError::Invalid(format!("--faces is the faces layout; --layout {l} does not fit it")));
             }
             let paths = face_paths(spec)?;
-            (load_faces(&paths)?, paths)
+            (load_faces_checked(&paths)?, paths)
         }
         (None, Some(p)) => {
             let s = p.to_string_lossy();
             let paths = if s.contains("{face}") { face_paths(&s)? } else { vec![p.to_path_buf()] };
-            (load_map(p, layout)?, paths)
+            (load_map_checked(p, layout)?, paths)
         }
     };
+    // The readers checked every texel as they decoded it (in cache): nothing to find.
+    if all_valid {
+        return Ok((map, SanitizeReport::default()));
+    }
     match sanitize(&mut map, fix) {
         Ok(rep) => Ok((map, rep)),
         Err(e) => {

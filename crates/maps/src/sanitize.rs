@@ -26,6 +26,27 @@ impl SanitizeReport {
     }
 }
 
+/// Whether every value is finite and not negative (−0.0 counts as negative here, so a row
+/// holding one goes through [`sanitize`]'s exact per-texel test, which accepts it). One test of
+/// the bits per value, no branches, so that it vectorizes: a finite non-negative `f32` is one
+/// whose bits, as an unsigned integer, are below those of +∞ (`0x7f80_0000`); the sign bit puts
+/// every negative value (and −NaN) above, +∞ and +NaN are at or above.
+#[inline]
+pub fn all_valid(values: &[f32]) -> bool {
+    const INF_BITS: u32 = 0x7f80_0000;
+    let mut chunks = values.chunks_exact(16);
+    let mut bad = 0u32;
+    for c in &mut chunks {
+        for v in c {
+            bad |= (v.to_bits() >= INF_BITS) as u32;
+        }
+    }
+    for v in chunks.remainder() {
+        bad |= (v.to_bits() >= INF_BITS) as u32;
+    }
+    bad == 0
+}
+
 /// Count bad texels; with `fix` zero them, without it return an error if there are any.
 /// The error's `face` names the cube face (for the faces layout) so the caller can name its file.
 pub fn sanitize(map: &mut EnvMap, fix: bool) -> Result<SanitizeReport, MapError> {
@@ -36,6 +57,10 @@ pub fn sanitize(map: &mut EnvMap, fix: bool) -> Result<SanitizeReport, MapError>
     for k in 0..map.images().len() {
         let (w, h) = (map.images()[k].width(), map.images()[k].height());
         for y in 0..h {
+            // Most rows of most maps are clean: one branch-free test of the row first.
+            if all_valid(map.images()[k].row(y)) {
+                continue;
+            }
             mask.clear();
             mask.extend((0..w).map(|x| map.in_domain(k, x, y)));
             let im = &mut map.images_mut()[k];

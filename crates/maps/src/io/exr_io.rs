@@ -29,6 +29,15 @@ pub fn decode_reader<R: std::io::Read + std::io::Seek>(
     open: impl Fn() -> std::io::Result<R>,
     file: &Path,
 ) -> std::result::Result<crate::Image, MapError> {
+    decode_reader_checked(open, file).map(|(im, _)| im)
+}
+
+/// [`decode_reader`], also telling whether every value is finite and non-negative (checked on
+/// each pixel as it is stored, see [`crate::io::ReadImage::all_valid`]).
+pub fn decode_reader_checked<R: std::io::Read + std::io::Seek>(
+    open: impl Fn() -> std::io::Result<R>,
+    file: &Path,
+) -> std::result::Result<(crate::Image, bool), MapError> {
     let open = || open().map_err(|source| MapError::Io { file: file.to_path_buf(), source });
     check_headers(open()?, file)?;
     let read = read()
@@ -70,6 +79,9 @@ struct Pixels {
     height: usize,
     rgb: Vec<f32>,
     written: Vec<u64>,
+    /// Bits of the sign or exponent-all-ones seen in any stored value (see
+    /// [`crate::sanitize::all_valid`]): 0 when every value is finite and non-negative.
+    invalid: u32,
 }
 
 impl Pixels {
@@ -77,7 +89,7 @@ impl Pixels {
     /// the data window of the layer it reads.
     fn new(width: usize, height: usize) -> Self {
         let n = width * height;
-        Pixels { width, height, rgb: vec![0.0; 3 * n], written: vec![0; n.div_ceil(64)] }
+        Pixels { width, height, rgb: vec![0.0; 3 * n], written: vec![0; n.div_ceil(64)], invalid: 0 }
     }
 
     #[inline]
@@ -85,9 +97,12 @@ impl Pixels {
         let k = pos.y() * self.width + pos.x();
         self.rgb[3 * k..3 * k + 3].copy_from_slice(&rgb);
         self.written[k / 64] |= 1 << (k % 64);
+        for v in rgb {
+            self.invalid |= (v.to_bits() >= 0x7f80_0000) as u32;
+        }
     }
 
-    fn into_image(self, file: &Path) -> std::result::Result<crate::Image, MapError> {
+    fn into_image(self, file: &Path) -> std::result::Result<(crate::Image, bool), MapError> {
         let written: usize = self.written.iter().map(|w| w.count_ones() as usize).sum();
         let total = self.width * self.height;
         if written < total {
@@ -96,7 +111,8 @@ impl Pixels {
                 format!("corrupt: {} of the {total} pixels are in no chunk of the file (chunks missing or repeated)", total - written),
             ));
         }
-        crate::Image::from_data(self.width, self.height, self.rgb).map_err(|e| e.with_file(file))
+        let valid = self.invalid == 0;
+        Ok((crate::Image::from_data(self.width, self.height, self.rgb).map_err(|e| e.with_file(file))?, valid))
     }
 }
 
@@ -153,7 +169,7 @@ pub fn check_headers<R: std::io::Read + std::io::Seek>(mut reader: R, file: &Pat
     Ok(())
 }
 
-fn decode_luminance<R: std::io::Read + std::io::Seek>(reader: R, file: &Path) -> Option<std::result::Result<crate::Image, MapError>> {
+fn decode_luminance<R: std::io::Read + std::io::Seek>(reader: R, file: &Path) -> Option<std::result::Result<(crate::Image, bool), MapError>> {
     let img = read()
         .no_deep_data()
         .largest_resolution_level()

@@ -76,23 +76,61 @@ impl ImageFormat {
 /// Read an image file of any supported format: a regular file (a device, FIFO or folder is
 /// refused: those can block or never end) of at most [`crate::limits::MAX_IMAGE_FILE_BYTES`].
 pub fn read_image(path: &Path) -> Result<Image, MapError> {
+    read_image_checked(path).map(|r| r.image)
+}
+
+/// An image read from a file, and what its reader learned about the texels on the way.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReadImage {
+    pub image: Image,
+    /// True when every value is known to be finite and non-negative, so that
+    /// [`crate::sanitize::sanitize`] would find nothing: PFM and OpenEXR check each row or pixel
+    /// as they decode it (in cache, instead of a separate pass over the image); Radiance RGBE,
+    /// PNG and JPEG cannot hold anything else (`(m + ½)·2^(e−136)` with `e ≤ 255` is at most
+    /// 1.7e38; 8/16-bit sRGB values are in [0, 1]). False: not known (or some value is not).
+    pub all_valid: bool,
+}
+
+/// [`read_image`], also telling whether every texel is finite and non-negative
+/// ([`ReadImage::all_valid`]). PFM files are read row by row straight into the image (no copy
+/// of the file's bytes), OpenEXR streams from the file; the other formats are decoded from
+/// the file's bytes in memory.
+pub fn read_image_checked(path: &Path) -> Result<ReadImage, MapError> {
     use std::io::Read;
     let io_err = |source| MapError::Io { file: path.to_path_buf(), source };
     let max = crate::limits::MAX_IMAGE_FILE_BYTES;
-    // OpenEXR streams from the file (large EXRs are the case where holding the file's bytes
-    // besides the pixels would hurt); the other formats are decoded from memory.
     let meta = std::fs::metadata(path).map_err(io_err)?;
     if meta.is_file() && meta.len() <= max {
-        let mut head = [0u8; 4];
-        let n = std::fs::File::open(path).and_then(|mut f| f.read(&mut head)).map_err(io_err)?;
-        if n == 4 && head == exr_io::MAGIC {
-            let open = || std::fs::File::open(path).map(std::io::BufReader::new);
-            return exr_io::decode_reader(open, path);
+        let mut f = std::fs::File::open(path).map_err(io_err)?;
+        // The opened file's own length (the path may have been replaced since).
+        let meta = f.metadata().map_err(io_err)?;
+        if meta.is_file() && meta.len() <= max {
+            let mut head = [0u8; 4];
+            let n = f.read(&mut head).map_err(io_err)?;
+            if n == 4 && head == exr_io::MAGIC {
+                // OpenEXR streams from the file (large EXRs are the case where holding the
+                // file's bytes besides the pixels would hurt).
+                let open = || std::fs::File::open(path).map(std::io::BufReader::new);
+                let (image, all_valid) = exr_io::decode_reader_checked(open, path)?;
+                return Ok(ReadImage { image, all_valid });
+            }
+            #[cfg(unix)]
+            if n >= 3 && ImageFormat::from_magic(&head[..n]) == Some(ImageFormat::Pfm) {
+                if let Some((image, all_valid)) = pfm::read_file(&f, meta.len(), path)? {
+                    return Ok(ReadImage { image, all_valid });
+                }
+            }
         }
     }
     // Anything else, a non-regular file or one over the cap included, is refused by the capped read.
     let bytes = shlight_sh::coeffs_file::read_file_capped(path, max, "an image file").map_err(io_err)?;
-    decode_image(&bytes, path)
+    let format = ImageFormat::from_magic(&bytes);
+    let image = decode_image(&bytes, path)?;
+    let all_valid = match format {
+        Some(ImageFormat::Hdr | ImageFormat::Png | ImageFormat::Jpeg) => true,
+        _ => crate::sanitize::all_valid(image.data()),
+    };
+    Ok(ReadImage { image, all_valid })
 }
 
 /// Decode an image held in memory; `path` names it in errors (and its extension is the

@@ -1,10 +1,41 @@
 //! Portable float map (`.pfm`): `PF` (RGB) and `Pf` (grey) in either byte order (the sign of the
 //! scale line: negative = little endian). Rows are stored bottom to top. The magnitude of the
 //! scale is ignored on reading (as most readers do); the writer writes `-1` (little endian).
+//!
+//! Two readers with the same results and errors: [`decode`] from bytes in memory, and
+//! [`read_file`], which reads a file's rows straight into the [`Image`] (no copy of the file's
+//! bytes besides the pixels, rows read in parallel) and checks every texel for
+//! [`crate::sanitize`] while the row is in cache.
 use crate::{Image, MapError};
 use std::path::Path;
 
-pub fn decode(bytes: &[u8], file: &Path) -> Result<Image, MapError> {
+/// What a PFM header says.
+struct Header {
+    width: usize,
+    height: usize,
+    grey: bool,
+    little_endian: bool,
+    /// Offset of the first pixel byte.
+    data_start: usize,
+}
+
+impl Header {
+    fn channels(&self) -> usize {
+        if self.grey {
+            1
+        } else {
+            3
+        }
+    }
+    /// Bytes of one stored row.
+    fn row_bytes(&self) -> usize {
+        4 * self.channels() * self.width
+    }
+}
+
+/// Parse the header at the start of `bytes` (the whole file, or with `complete` false a prefix
+/// of it: then a header that runs to the end of the prefix is `Ok(None)`, "read more").
+fn parse_header(bytes: &[u8], complete: bool, file: &Path) -> Result<Option<Header>, MapError> {
     let err = |m: String| MapError::format(file, m);
     let grey = match bytes.get(..2) {
         Some(b"PF") => false,
@@ -23,6 +54,9 @@ pub fn decode(bytes: &[u8], file: &Path) -> Result<Image, MapError> {
             pos += 1;
         }
         if start == pos || pos >= bytes.len() {
+            if !complete {
+                return Ok(None);
+            }
             return Err(err("truncated: the header needs width, height and scale".into()));
         }
         tokens.push(String::from_utf8_lossy(&bytes[start..pos]).to_string());
@@ -38,35 +72,149 @@ pub fn decode(bytes: &[u8], file: &Path) -> Result<Image, MapError> {
     if scale == 0.0 || !scale.is_finite() {
         return Err(bad("scale", &tokens[2]));
     }
-    let little = scale < 0.0;
-    let nch = if grey { 1 } else { 3 };
     crate::limits::check_image_size(w, h).map_err(|e| e.with_file(file))?;
+    Ok(Some(Header { width: w, height: h, grey, little_endian: scale < 0.0, data_start: pos }))
+}
+
+/// The pixel data must be exactly what the header claims (`data_len` bytes after the header).
+fn check_data_len(hd: &Header, data_len: u64, file: &Path) -> Result<(), MapError> {
     // Within the cap, w·h·4·3 does not overflow.
-    let need = w * h * 4 * nch;
-    let data = &bytes[pos.min(bytes.len())..];
-    if data.len() != need {
-        let what = if data.len() < need { "truncated or corrupt" } else { "corrupt" };
-        return Err(err(format!(
-            "the header claims {w}×{h} pixels but the file holds {} bytes of pixel data ({what}: {w}×{h} {} needs exactly {need})",
-            data.len(),
-            if grey { "grey" } else { "RGB" }
-        )));
+    let need = hd.row_bytes() * hd.height;
+    if data_len != need as u64 {
+        let (w, h) = (hd.width, hd.height);
+        let what = if data_len < need as u64 { "truncated or corrupt" } else { "corrupt" };
+        return Err(MapError::format(
+            file,
+            format!(
+                "the header claims {w}×{h} pixels but the file holds {data_len} bytes of pixel data ({what}: {w}×{h} {} needs exactly {need})",
+                if hd.grey { "grey" } else { "RGB" }
+            ),
+        ));
     }
-    let mut img = Image::new(w, h).map_err(|e| e.with_file(file))?;
-    for (k, chunk) in data.chunks_exact(4).enumerate() {
-        let b = [chunk[0], chunk[1], chunk[2], chunk[3]];
-        let v = if little { f32::from_le_bytes(b) } else { f32::from_be_bytes(b) };
-        let texel = k / nch;
-        let (x, row_from_bottom) = (texel % w, texel / w);
-        let y = h - 1 - row_from_bottom;
-        let base = 3 * (y * w + x);
-        if grey {
-            img.data_mut()[base..base + 3].fill(v);
-        } else {
-            img.data_mut()[base + k % 3] = v;
+    Ok(())
+}
+
+/// Turn one stored row, already copied into `row` (RGB: `3·width` values as stored; grey: the
+/// first `width` values), into RGB floats in native byte order, in place. Returns whether every
+/// value is finite and non-negative ([`crate::sanitize::all_valid`]).
+fn finish_row(row: &mut [f32], hd: &Header) -> bool {
+    let swap = hd.little_endian != cfg!(target_endian = "little");
+    let stored = hd.channels() * hd.width;
+    if swap {
+        for v in &mut row[..stored] {
+            *v = f32::from_bits(v.to_bits().swap_bytes());
         }
     }
+    if hd.grey {
+        // Expand from the back so that no value is overwritten before it is read.
+        for x in (0..hd.width).rev() {
+            let g = row[x];
+            row[3 * x..3 * x + 3].fill(g);
+        }
+    }
+    crate::sanitize::all_valid(row)
+}
+
+/// The bytes of a float slice, to read file data straight into it.
+fn as_bytes_mut(v: &mut [f32]) -> &mut [u8] {
+    // SAFETY: u8 has alignment 1 and every byte pattern is a valid f32, so the f32 slice's memory
+    // may be written as bytes; the length is the slice's size in bytes.
+    unsafe { std::slice::from_raw_parts_mut(v.as_mut_ptr().cast::<u8>(), std::mem::size_of_val(v)) }
+}
+
+pub fn decode(bytes: &[u8], file: &Path) -> Result<Image, MapError> {
+    let hd = parse_header(bytes, true, file)?.expect("a complete header is parsed or refused");
+    let data = &bytes[hd.data_start.min(bytes.len())..];
+    check_data_len(&hd, data.len() as u64, file)?;
+    let (w, h) = (hd.width, hd.height);
+    let mut img = Image::new(w, h).map_err(|e| e.with_file(file))?;
+    let rb = hd.row_bytes();
+    for (r, src) in data.chunks_exact(rb).enumerate() {
+        // Stored bottom to top.
+        let row = img.row_mut(h - 1 - r);
+        as_bytes_mut(&mut row[..hd.channels() * w]).copy_from_slice(src);
+        finish_row(row, &hd);
+    }
     Ok(img)
+}
+
+/// The bytes of the file's start that [`read_file`] parses the header from; a header longer
+/// than that (whitespace padding) goes through [`decode`] instead.
+const HEADER_PREFIX: usize = 4096;
+
+/// Read a PFM file whose first bytes are PFM's signature: the header from its first bytes, the
+/// length checked against the header before anything is allocated, then every row read
+/// (`pread`, in parallel over rows) straight into its place in the image. Returns the image
+/// and whether every texel is finite and non-negative (checked on each row while it is in
+/// cache; [`crate::load`] skips the separate sanitize pass then). `Ok(None)`: the header does
+/// not fit in [`HEADER_PREFIX`] bytes; read the file whole and [`decode`] it.
+#[cfg(unix)]
+pub fn read_file(f: &std::fs::File, file_len: u64, file: &Path) -> Result<Option<(Image, bool)>, MapError> {
+    use rayon::prelude::*;
+    use std::os::unix::fs::FileExt;
+    let io_err = |source| MapError::Io { file: file.to_path_buf(), source };
+    let mut prefix = vec![0u8; HEADER_PREFIX.min(file_len as usize)];
+    f.read_exact_at(&mut prefix, 0).map_err(|e| truncated(e, file))?;
+    let complete = prefix.len() as u64 == file_len;
+    let Some(hd) = parse_header(&prefix, complete, file)? else { return Ok(None) };
+    check_data_len(&hd, file_len.saturating_sub(hd.data_start as u64), file)?;
+    let (w, h) = (hd.width, hd.height);
+    let mut img = Image::new(w, h).map_err(|e| e.with_file(file))?;
+    advise_huge_pages(img.data_mut());
+    let rb = hd.row_bytes();
+    let stored = hd.channels() * w;
+    let valid = img
+        .data_mut()
+        .par_chunks_mut(3 * w)
+        .enumerate()
+        .map(|(y, row)| -> Result<bool, MapError> {
+            // Image row y is stored row h−1−y (bottom to top).
+            let at = (hd.data_start + (h - 1 - y) * rb) as u64;
+            f.read_exact_at(as_bytes_mut(&mut row[..stored]), at).map_err(|e| truncated(e, file))?;
+            Ok(finish_row(row, &hd))
+        })
+        .try_reduce(|| true, |a, b| Ok(a & b))?;
+    // The length was checked; a file that grew while it was read is refused as decode would.
+    let now = f.metadata().map_err(io_err)?.len();
+    check_data_len(&hd, now.saturating_sub(hd.data_start as u64), file)?;
+    Ok(Some((img, valid)))
+}
+
+/// Ask the kernel to back a large, not yet touched buffer with transparent huge pages: the
+/// first write of a 100 MB image then takes ~50 page faults of 2 MiB instead of ~25 000 of
+/// 4 KiB (the faults were a third of the time of reading a 4096×2048 PFM). Only advice: where
+/// the kernel has huge pages off (or on other systems) nothing changes.
+pub(crate) fn advise_huge_pages(buf: &mut [f32]) {
+    #[cfg(target_os = "linux")]
+    {
+        const HUGE: usize = 2 << 20;
+        let (start, len) = (buf.as_mut_ptr() as usize, std::mem::size_of_val(buf));
+        if len < 2 * HUGE {
+            return;
+        }
+        // The whole huge pages inside the buffer (madvise needs a page-aligned start).
+        let lo = start.next_multiple_of(HUGE);
+        let hi = (start + len) / HUGE * HUGE;
+        if hi > lo {
+            // SAFETY: [lo, hi) lies inside `buf`'s allocation; MADV_HUGEPAGE changes no contents
+            // and no mapping, only how the kernel backs the pages. Its result is advice only.
+            unsafe {
+                libc::madvise(lo as *mut libc::c_void, hi - lo, libc::MADV_HUGEPAGE);
+            }
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = buf;
+}
+
+/// A read that ended early: the file shrank after its length was checked.
+#[cfg(unix)]
+fn truncated(e: std::io::Error, file: &Path) -> MapError {
+    if e.kind() == std::io::ErrorKind::UnexpectedEof {
+        MapError::format(file, "truncated: the file ended while it was read (it shrank after its length was checked)")
+    } else {
+        MapError::Io { file: file.to_path_buf(), source: e }
+    }
 }
 
 /// `PF`, little endian (scale `-1`), rows bottom to top.
