@@ -173,7 +173,7 @@ fn main() {
                 signed.push(lum(&o));
             }
             let (mf, mc, mu, mx, mn, cl) = measures(&got, &signed, &want);
-            eprintln!("{name} {spec}: estimate {:?}; measured mean {mf:.4} max {mx:.4}", c.directional);
+            eprintln!("{name} {spec}: estimate {:?} (meets {}, reliable {}); measured mean {mf:.4} max {mx:.4}", c.directional, c.meets_target, c.reliable);
             println!(
                 "| {name} ({what}) | {spec} | {} | {} | {}×{} | {:.1} MiB | {secs:.2} | {:.4} | {mf:.4} | {mc:.4} | {mu:.4} | {mx:.4} | {mn:.4} | {cl:.1e} |",
                 c.lmax,

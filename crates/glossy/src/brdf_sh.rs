@@ -488,6 +488,9 @@ pub const RELATIVE_FLOOR: f64 = 0.001;
 /// bilinear interpolation of the grid; the remaining 0.2 is left to the view truncation (P_B).
 pub const DIRECTION_TRUNCATION_SHARE: f64 = 0.5;
 pub const DIRECTION_INTERPOLATION_SHARE: f64 = 0.3;
+/// With the lighting's coefficients, the shares of ε (both measures) tried for the truncation
+/// (lighting and view together, per pair); the grid gets what the truncation leaves.
+pub const TRUNCATION_SPLITS: [f64; 3] = [0.5, 0.7, 0.85];
 /// The energy (RMS) target that still chooses P_B, as a fraction of ε (0.02 at the default ε,
 /// the old default of the RMS criterion).
 pub const RMS_FRACTION: f64 = 2.0 / 3.0;
@@ -587,65 +590,217 @@ pub struct DirectionalEstimate {
     /// without coefficients) are a worst-case bound `Σ_l |g_l| √((2l+1) E_l / 4π)` (the
     /// largest value a band of energy E_l can take at any direction, reached at a point source).
     pub from_lighting: bool,
+    /// The view degree the per-pair series was summed to (the probe's, 16; 0 for view-independent
+    /// lobes and for a spectrum without coefficients): view bands above it are not in the estimate.
+    pub view_seen_to: usize,
 }
 
-/// The lighting's band fields at a set of map axes (luminance), with the worst-case amplitudes
-/// of the bands beyond them; built once per [`choose_orders`].
+/// The exact truncated series of the map at sample (axis, view) pairs, for every `(P_L, P_B)`
+/// at once (issue 14: the view truncation seen per direction).
+///
+/// At a pair (axis d = (α, β), view coordinate ω_o in d's frame) the map is
+/// `B(d, ω_o) = Σ_{l,p} c_lp`, `c_lp = Σ_{|q| ≤ min(l,p)} y_pq(ω_o) ρ̂_lp|q| L'_lq(d)` with
+/// `L' = D(R_d)ᵀ L` the lighting in the axis frame (luminance; per channel for a coloured BRDF).
+/// A map of orders `(P_L, P_B)` is the partial sum over `l ≤ P_L, p ≤ P_B`, so 2-D prefix sums
+/// of `c_lp` give every candidate in O(1) per pair; the reference is the sum to the probe's
+/// orders. `L'_lq = Σ_m d^l_mq g_lm` with `d^l = D(Ry(α))` (one rotation per row of axes) and
+/// `g = D(Rz(β))ᵀ L` (for m > 0: `g_lm = L_lm cos mβ + L_l,−m sin mβ`,
+/// `g_l,−m = L_l,−m cos mβ − L_lm sin mβ`), as in `shrm::build`.
+struct PairSums {
+    n_pairs: usize,
+    /// Lighting bands `0..=lk` and view bands `0..=pk` per pair.
+    lk: usize,
+    pk: usize,
+    /// `[k (pk+1)(lk+1) + p (lk+1) + l] = Σ_{p' ≤ p, l' ≤ l} c_l'p'` at pair k.
+    sum: Vec<f64>,
+    /// The same of `l'(l'+1) c_l'p'` (minus the Laplacian over the axes, band by band).
+    lap: Vec<f64>,
+}
+
+/// Rows of equal solid angle in the axis sample, and samples per row (fewer for large orders,
+/// at least 16 per row).
+const PAIR_ROWS: usize = 48;
+const PAIR_PER_ROW: usize = 64;
+
+/// The view coordinate (in the axis frame) of a view drawn in the measure the error targets:
+/// the reflection frame, V uniform over the sphere (μ_o = R·V uniform, the pixel measure of a
+/// sphere image); reflection-normal, N = (R + V)/|R + V| for the same V; the normal frame, V
+/// uniform over the upper hemisphere.
+fn sample_view_coordinate(frame: Frame, u1: f64, u2: f64) -> [f64; 3] {
+    let ph = 2.0 * PI * u2;
+    let uniform = |mu: f64| {
+        let s = (1.0 - mu * mu).max(0.0).sqrt();
+        [s * ph.cos(), s * ph.sin(), mu]
+    };
+    match frame {
+        Frame::Reflection => uniform(2.0 * u1 - 1.0),
+        Frame::Normal => uniform(u1),
+        Frame::ReflectionNormal => {
+            // Keep V off the single point −R where N is undefined.
+            let v = uniform((2.0 * u1 - 1.0).max(-1.0 + 1e-9));
+            let h = [v[0], v[1], v[2] + 1.0];
+            let l = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+            [h[0] / l, h[1] / l, h[2] / l]
+        }
+    }
+}
+
+/// `c_lp` at one pair: `out[p (lk+1) + l]`. `slots`: per output slot, the lighting coefficients
+/// (to `lk`), the BRDF channel and its weight in the luminance; `rot` is `D(Ry(α))` of the axis' row.
+#[allow(clippy::too_many_arguments)]
+fn pair_terms(slots: &[(Vec<f64>, usize, f64)], rot: &shlight_sh::rotation::ShRotation, probe: &BrdfCoeffs, lk: usize, pk: usize, beta: f64, wo: [f64; 3], out: &mut [f64]) {
+    let mut y = vec![0.0; num_coeffs(pk)];
+    shlight_sh::eval_basis(pk, wo, &mut y).expect("pk <= 16");
+    out.fill(0.0);
+    let mut g = vec![0.0; 2 * lk + 1];
+    let mut lq = vec![0.0; 2 * pk + 1];
+    let cs: Vec<(f64, f64)> = (0..=lk).map(|m| (m as f64 * beta).sin_cos()).collect();
+    for (light, bc, weight) in slots {
+        for l in 0..=lk {
+            let li = l as i64;
+            // g = D(Rz(β))ᵀ L in band l, at index m + l.
+            g[l] = light[l * (l + 1)];
+            for m in 1..=li {
+                let (s, c) = cs[m as usize];
+                let (lp, lm) = (light[l * (l + 1) + m as usize], light[l * (l + 1) - m as usize]);
+                g[(li + m) as usize] = lp * c + lm * s;
+                g[(li - m) as usize] = lm * c - lp * s;
+            }
+            let band = rot.band(l);
+            let w = 2 * l + 1;
+            let qm = l.min(pk) as i64;
+            for q in -qm..=qm {
+                let col = (q + li) as usize;
+                lq[(q + pk as i64) as usize] = (0..w).map(|mi| band[mi * w + col] * g[mi]).sum();
+            }
+            for p in 0..=pk {
+                let qp = l.min(p) as i64;
+                let mut s = 0.0;
+                for q in -qp..=qp {
+                    let r = probe.get(l, p, q as i32, *bc);
+                    if r != 0.0 {
+                        s += y[((p * (p + 1)) as i64 + q) as usize] * r * lq[(q + pk as i64) as usize];
+                    }
+                }
+                out[p * (lk + 1) + l] += weight * s;
+            }
+        }
+    }
+}
+
+impl PairSums {
+    fn new(coeffs: &shlight_sh::ShCoeffs, probe: &BrdfCoeffs, frame: Frame, view_independent: bool) -> Result<PairSums, GlossyError> {
+        let lk = coeffs.lmax().min(probe.lmax());
+        let pk = if view_independent { 0 } else { probe.view_lmax() };
+        let cell = (lk + 1) * (pk + 1);
+        let mut per_row = PAIR_PER_ROW;
+        while per_row > 16 && PAIR_ROWS * per_row * cell > 4_000_000 {
+            per_row /= 2;
+        }
+        let (lch, bch) = (coeffs.channels(), probe.channels());
+        let out = lch.max(bch);
+        let w: Vec<f64> = if out == 3 { shlight_sh::irradiance::LUMINANCE.to_vec() } else { vec![1.0 / out as f64; out] };
+        let nk = num_coeffs(lk);
+        let raw = coeffs.as_slice();
+        let chan = |i: usize, c: usize| raw[i * lch + if lch == 1 { 0 } else { c }];
+        let slots: Vec<(Vec<f64>, usize, f64)> = if bch == 1 {
+            vec![((0..nk).map(|i| (0..out).map(|c| w[c] * chan(i, c)).sum()).collect(), 0, 1.0)]
+        } else {
+            (0..out).map(|c| ((0..nk).map(|i| chan(i, c)).collect(), c, w[c])).collect()
+        };
+        let rows: Vec<Vec<f64>> = (0..PAIR_ROWS)
+            .into_par_iter()
+            .map(|j| -> Result<Vec<f64>, GlossyError> {
+                let alpha = (1.0 - (2 * j + 1) as f64 / PAIR_ROWS as f64).clamp(-1.0, 1.0).acos();
+                let rot = shlight_sh::rotation::ShRotation::from_matrix(lk, &shlight_sh::rotation::matrix_from_euler_zyz(0.0, alpha, 0.0))?;
+                let mut rng = shlight_sh::rng::Rng::stream(14, j as u64);
+                let mut row = vec![0.0; per_row * cell];
+                for (s, chunk) in row.chunks_mut(cell).enumerate() {
+                    let beta = 2.0 * PI * (s as f64 + rng.next_f64()) / per_row as f64;
+                    let wo = sample_view_coordinate(frame, rng.next_f64(), rng.next_f64());
+                    pair_terms(&slots, &rot, probe, lk, pk, beta, wo, chunk);
+                }
+                Ok(row)
+            })
+            .collect::<Result<_, _>>()?;
+        // The terms, turned into their 2-D prefix sums in place.
+        let mut sum = rows.concat();
+        let n_pairs = PAIR_ROWS * per_row;
+        let mut lap = vec![0.0; sum.len()];
+        for k in 0..n_pairs {
+            let b = k * cell;
+            for p in 0..=pk {
+                let (mut rs, mut rl) = (0.0, 0.0);
+                for l in 0..=lk {
+                    let i = b + p * (lk + 1) + l;
+                    rs += sum[i];
+                    rl += (l * (l + 1)) as f64 * sum[i];
+                    let (up_s, up_l) = if p > 0 { (sum[i - (lk + 1)], lap[i - (lk + 1)]) } else { (0.0, 0.0) };
+                    sum[i] = rs + up_s;
+                    lap[i] = rl + up_l;
+                }
+            }
+        }
+        Ok(PairSums { n_pairs, lk, pk, sum, lap })
+    }
+
+    /// `(full, truncated at (p_l, p_b), l(l+1)-weighted truncated)` at pair k.
+    #[inline]
+    fn at(&self, k: usize, p_l: usize, p_b: usize) -> (f64, f64, f64) {
+        let cell = (self.lk + 1) * (self.pk + 1);
+        let b = k * cell;
+        let i = b + p_b.min(self.pk) * (self.lk + 1) + p_l.min(self.lk);
+        (self.sum[b + cell - 1], self.sum[i], self.lap[i])
+    }
+}
+
+/// The per-direction error model: the exact truncated series at sample (axis, view) pairs
+/// ([`PairSums`], with lighting coefficients), the worst-case amplitudes of the bands beyond
+/// them; built once per [`choose_orders`].
 struct DirectionModel {
     gains: Vec<f64>,
-    /// Bands known per direction (`u`), `≤ gains.len() − 1`.
+    /// Lighting bands known per pair, `≤ gains.len() − 1`.
     known: usize,
-    n_dirs: usize,
-    /// `[k (known+1) + l] = Σ_m Y(L_lm) y_lm(d_k)`.
-    u: Vec<f64>,
+    pairs: Option<PairSums>,
     /// Worst-case amplitude `√((2l+1) E_l / 4π)` of every band (luminance units), used beyond `known`.
     amplitude: Vec<f64>,
 }
 
 impl DirectionModel {
-    fn new(spectrum: &Spectrum, gains: Vec<f64>) -> Result<DirectionModel, GlossyError> {
+    fn new(spectrum: &Spectrum, probe: &BrdfCoeffs, frame: Frame, view_independent: bool) -> Result<DirectionModel, GlossyError> {
+        let gains = zonal_gains(probe);
         let top = gains.len() - 1;
-        let (known, n_dirs, u, scale) = match spectrum {
+        let (known, pairs, scale) = match spectrum {
             Spectrum::Lighting { coeffs, .. } => {
                 let known = coeffs.lmax().min(top);
-                let n_dirs = (4 * (known + 1) * (known + 1)).clamp(2048, 20000);
-                let dirs = fibonacci_directions(n_dirs);
-                let nk = num_coeffs(known);
-                let ch = coeffs.channels();
-                let lum: Vec<f64> = (0..nk).map(|i| luminance(&coeffs.as_slice()[i * ch..(i + 1) * ch])).collect();
-                let rows: Vec<Vec<f64>> = dirs
-                    .par_iter()
-                    .map(|d| {
-                        let mut y = vec![0.0; nk];
-                        shlight_sh::eval_basis(known, *d, &mut y).expect("lmax checked");
-                        (0..=known).map(|l| (l * l..(l + 1) * (l + 1)).map(|i| lum[i] * y[i]).sum()).collect()
-                    })
-                    .collect();
+                let pairs = PairSums::new(coeffs, probe, frame, view_independent)?;
                 // Luminance over channel-summed energy in the upper known bands, for the worst case beyond.
+                let ch = coeffs.channels();
+                let lum: Vec<f64> = (0..num_coeffs(known)).map(|i| luminance(&coeffs.as_slice()[i * ch..(i + 1) * ch])).collect();
                 let (mut ey, mut e) = (0.0, 0.0);
                 for l in known / 2..=known {
                     ey += (l * l..(l + 1) * (l + 1)).map(|i| lum[i] * lum[i]).sum::<f64>();
                     e += spectrum.weight(l);
                 }
-                (known, n_dirs, rows.concat(), if e > 0.0 { ey / e } else { 1.0 })
+                (known, Some(pairs), if e > 0.0 { ey / e } else { 1.0 })
             }
-            _ => (0, 0, Vec::new(), 1.0),
+            _ => (0, None, 1.0),
         };
         let amplitude = (0..=top).map(|l| ((2 * l + 1) as f64 * scale * spectrum.weight(l) / (4.0 * PI)).sqrt()).collect();
-        Ok(DirectionModel { gains, known, n_dirs, u, amplitude })
+        Ok(DirectionModel { gains, known, pairs, amplitude })
     }
 
-    /// The first band the direction fields do not see, for a truncation at `from`.
+    /// The first band the pair sums do not see, for a truncation at `from`.
     fn unseen_start(&self, from: usize) -> usize {
-        if self.n_dirs > 0 {
+        if self.pairs.is_some() {
             from.max(self.known) + 1
         } else {
             from + 1
         }
     }
 
-    /// Worst-case error of the bands `l > from` that the direction fields do not see (at any
-    /// one direction).
+    /// Worst-case error of the bands `l > from` that the pair sums do not see (at any one
+    /// direction).
     fn unseen(&self, from: usize) -> f64 {
         (self.unseen_start(from)..self.gains.len()).map(|l| self.gains[l].abs() * self.amplitude[l]).sum()
     }
@@ -656,42 +811,30 @@ impl DirectionModel {
         (self.unseen_start(from)..self.gains.len()).map(|l| (self.gains[l] * self.amplitude[l]).powi(2) / (2 * l + 1) as f64).sum::<f64>().sqrt()
     }
 
-    /// The estimate of a map of lighting degree `p_l` on `n` grid steps.
-    fn estimate(&self, p_l: usize, n: usize) -> DirectionalEstimate {
+    /// The estimate of a map of orders `(p_l, p_b)` on `n` grid steps.
+    fn estimate(&self, p_l: usize, p_b: usize, n: usize) -> DirectionalEstimate {
         let h2 = (PI / n.max(1) as f64).powi(2) / 8.0;
-        if self.n_dirs == 0 {
-            // Worst case over directions, relative to the mean value (≤ the peak).
+        let Some(pairs) = &self.pairs else {
+            // Worst case over directions, relative to the mean value (≤ the peak); the view
+            // truncation is not seen (left to the energy model).
             let mean = (self.gains[0] * self.amplitude[0]).abs().max(1e-300);
             let t = self.unseen(p_l) / mean;
             let lap: f64 = (0..=p_l.min(self.gains.len() - 1)).map(|l| (l * (l + 1)) as f64 * self.gains[l].abs() * self.amplitude[l]).sum();
             let i = h2 * lap / mean;
-            return DirectionalEstimate { mean_relative: t + i, max_over_peak: t + i, mean_parts: [t, i], max_parts: [t, i], clamped: 0.0, from_lighting: false };
-        }
-        let k1 = self.known + 1;
-        let per_dir: Vec<(f64, f64, f64)> = (0..self.n_dirs)
-            .map(|k| {
-                let u = &self.u[k * k1..(k + 1) * k1];
-                let (mut full, mut trunc, mut lap) = (0.0, 0.0, 0.0);
-                for (l, v) in u.iter().enumerate() {
-                    let b = self.gains[l] * v;
-                    full += b;
-                    if l <= p_l {
-                        trunc += b;
-                        lap += (l * (l + 1)) as f64 * b;
-                    }
-                }
-                (full, trunc, h2 * lap.abs())
-            })
-            .collect();
+            return DirectionalEstimate { mean_relative: t + i, max_over_peak: t + i, mean_parts: [t, i], max_parts: [t, i], clamped: 0.0, from_lighting: false, view_seen_to: 0 };
+        };
+        let np = pairs.n_pairs;
         // (A physical lighting has `full ≥ 0` everywhere; a signed one, as in tests, is measured
         // as a signed series, unclamped where its value is negative.)
-        let peak = per_dir.iter().fold(0.0f64, |a, d| a.max(d.0.abs())).max(1e-300);
-        // The bands not seen per direction: at most `unseen` anywhere (the peak measure); in the
+        let peak = (0..np).fold(0.0f64, |a, k| a.max(pairs.at(k, 0, 0).0.abs())).max(1e-300);
+        // The bands not seen per pair: at most `unseen` anywhere (the peak measure); in the
         // mean, by Cauchy–Schwarz over the sphere, mean(|e|/den) ≤ RMS(e) · √mean(1/den²).
         let unseen = self.unseen(p_l);
         let floor = RELATIVE_FLOOR * peak;
         let (mut mt, mut mi, mut mx, mut xt, mut xi, mut neg, mut pos, mut inv2) = (0.0, 0.0, 0.0f64, 0.0f64, 0.0f64, 0.0, 0.0, 0.0);
-        for &(full, trunc, interp) in &per_dir {
+        for k in 0..np {
+            let (full, trunc, lap) = pairs.at(k, p_l, p_b);
+            let interp = h2 * lap.abs();
             let shown = if full >= 0.0 { trunc.max(0.0) } else { trunc };
             let seen = (shown - full).abs();
             let et = seen + unseen;
@@ -705,7 +848,7 @@ impl DirectionModel {
             neg += (-trunc).max(0.0);
             pos += full.max(0.0);
         }
-        let nd = self.n_dirs as f64;
+        let nd = np as f64;
         mt += nd * self.unseen_rms(p_l) * (inv2 / nd).sqrt();
         DirectionalEstimate {
             mean_relative: (mt + mi) / nd,
@@ -714,38 +857,66 @@ impl DirectionModel {
             max_parts: [xt / peak, xi / peak],
             clamped: if pos > 0.0 { neg / pos } else { 0.0 },
             from_lighting: unseen <= 1e-3 * floor,
+            view_seen_to: pairs.pk,
         }
     }
 
-    /// The smallest P_L whose truncation meets its share of ε in both measures (the largest
-    /// band known when none does).
-    fn smallest_lmax(&self, epsilon: f64) -> usize {
-        let (tm, tx) = (DIRECTION_TRUNCATION_SHARE * epsilon, DIRECTION_TRUNCATION_SHARE * PEAK_FRACTION * epsilon);
-        // With the lighting's fields, no further than the bands they know (beyond, the
-        // worst-case bound of the unseen bands does not shrink with P_L).
-        let top = if self.n_dirs > 0 { self.known } else { self.gains.len() - 1 };
-        (0..=top).find(|&l| {
-            let e = self.estimate(l, 1 << 20);
-            e.mean_parts[0] <= tm && e.max_parts[0] <= tx
-        }).unwrap_or(top)
+    /// The largest lighting band an automatic P_L considers.
+    fn top(&self) -> usize {
+        if self.pairs.is_some() {
+            self.known
+        } else {
+            self.gains.len() - 1
+        }
     }
 
-    /// The smallest grid whose interpolation meets its share of ε in both measures at P_L
-    /// (the interpolation estimate scales as `1/n²`).
-    fn grid_for(&self, p_l: usize, epsilon: f64) -> usize {
-        let e = self.estimate(p_l, 1);
-        let (tm, tx) = (DIRECTION_INTERPOLATION_SHARE * epsilon, DIRECTION_INTERPOLATION_SHARE * PEAK_FRACTION * epsilon);
-        let need = (e.mean_parts[1] / tm).max(e.max_parts[1] / tx).sqrt().ceil();
+    /// The smallest P_L whose truncation (lighting and view, at `p_b`) meets `share` of ε in
+    /// both measures; the P_L with the smallest worst ratio when none does (and false).
+    fn smallest_lmax(&self, p_b: usize, epsilon: f64, share: f64) -> (usize, bool) {
+        let (tm, tx) = (share * epsilon, share * PEAK_FRACTION * epsilon);
+        // No further than the bands the pair sums know (beyond, the worst-case bound of the
+        // unseen bands does not shrink with P_L).
+        let mut best = (f64::INFINITY, 0);
+        for l in 0..=self.top() {
+            let e = self.estimate(l, p_b, 1 << 20);
+            if e.mean_parts[0] <= tm && e.max_parts[0] <= tx {
+                return (l, true);
+            }
+            let r = (e.mean_parts[0] / tm).max(e.max_parts[0] / tx);
+            if r < 0.99 * best.0 {
+                best = (r, l);
+            }
+        }
+        (best.1, false)
+    }
+
+    /// The smallest grid whose interpolation fits what the truncation leaves of ε in both
+    /// measures at `(p_l, p_b)` (the interpolation estimate scales as `1/n²`); at least what
+    /// `share_floor` of ε would need.
+    fn grid_for(&self, p_l: usize, p_b: usize, epsilon: f64, share_floor: f64) -> usize {
+        let e = self.estimate(p_l, p_b, 1);
+        let t = self.estimate(p_l, p_b, 1 << 20);
+        let left_m = (epsilon - t.mean_parts[0]).max(share_floor * epsilon);
+        let left_x = (PEAK_FRACTION * epsilon - t.max_parts[0]).max(share_floor * PEAK_FRACTION * epsilon);
+        let need = (e.mean_parts[1] / left_m).max(e.max_parts[1] / left_x).sqrt().ceil();
         need.min(4096.0) as usize
     }
 }
 
 /// The per-direction estimate of a map of `brdf` with lighting degree `lmax` on `n` grid steps
-/// under `spectrum` (with [`Spectrum::Lighting`], evaluated on the lighting's band fields at
-/// 2048–20000 axes; else the worst case over directions).
+/// under `spectrum`, at the largest view degree the model sees (16; 0 for view-independent
+/// lobes): see [`directional_estimate_at`].
 pub fn directional_estimate(brdf: &Brdf, lmax: usize, n: usize, spectrum: &Spectrum) -> Result<DirectionalEstimate, GlossyError> {
+    directional_estimate_at(brdf, lmax, MAX_VIEW_LMAX, n, spectrum)
+}
+
+/// The per-direction estimate of a map of orders `(lmax, view_lmax)` on `n` grid steps under
+/// `spectrum`: with [`Spectrum::Lighting`], the exact truncated series at 768–3072 (axis, view)
+/// pairs drawn in the measure ε targets, against the series to the probe orders (view degree 16);
+/// else the worst case over directions of the view average.
+pub fn directional_estimate_at(brdf: &Brdf, lmax: usize, view_lmax: usize, n: usize, spectrum: &Spectrum) -> Result<DirectionalEstimate, GlossyError> {
     let probe = probe_coefficients(brdf, Some(lmax), None)?;
-    Ok(DirectionModel::new(spectrum, zonal_gains(&probe))?.estimate(lmax, n))
+    Ok(DirectionModel::new(spectrum, &probe, brdf.frame(), brdf.view_independent())?.estimate(lmax, view_lmax, n))
 }
 
 /// Orders and grid size for a reflection map, with the estimates they give.
@@ -832,11 +1003,9 @@ pub fn choose_orders(
     }
     let probe = probe_coefficients(brdf, lmax, view_lmax)?;
     let probe_p = probe.view_lmax;
-    let model = DirectionModel::new(spectrum, zonal_gains(&probe))?;
+    let model = DirectionModel::new(spectrum, &probe, brdf.frame(), brdf.view_independent())?;
     let rms_epsilon = RMS_FRACTION * epsilon;
     let target = TRUNCATION_SHARE * rms_epsilon;
-    // The per-direction lower bounds: P_L, then the grid for a P_L.
-    let l_dir = lmax.unwrap_or_else(|| model.smallest_lmax(epsilon));
     // ε_interp(n) = C/n², so the grid follows in closed form.
     let interp_c = |l: usize, p: usize| estimate_error(&probe, l, p, 1, spectrum).interpolation;
     let largest_n = |p: usize| -> usize {
@@ -850,79 +1019,135 @@ pub fn choose_orders(
         let need = (interp_c(l, p) / (INTERPOLATION_SHARE * rms_epsilon)).sqrt().ceil() as usize;
         need.max(16).max(l + 1).min(4096).min(largest_n(p)).max(2)
     };
-    let grid_for = |l: usize, p: usize| -> usize { energy_grid(l, p).max(model.grid_for(l, epsilon)).min(largest_n(p)) };
     let trunc = |l: usize, p: usize| estimate_error(&probe, l, p, 1 << 20, spectrum).truncation;
     // An automatic P_L goes no further than the lighting's own coefficients (bands above them
     // are zero in the map whatever P_L says).
     let l_cap = match spectrum {
-        Spectrum::Lighting { coeffs, .. } => coeffs.lmax().max(l_dir),
-        _ => probe.lmax.max(l_dir),
+        Spectrum::Lighting { coeffs, .. } => coeffs.lmax(),
+        _ => probe.lmax,
     };
-    let smallest_l = |p: usize| -> Option<usize> { (0..=probe.lmax).find(|&l| trunc(l, p) <= target).map(|l| l.max(l_dir).min(l_cap)) };
-    let dir_ok = |l: usize, n: usize| {
-        let d = model.estimate(l, n);
-        d.mean_relative <= (DIRECTION_TRUNCATION_SHARE + DIRECTION_INTERPOLATION_SHARE) * epsilon * 1.0001
-            && d.max_over_peak <= (DIRECTION_TRUNCATION_SHARE + DIRECTION_INTERPOLATION_SHARE) * PEAK_FRACTION * epsilon * 1.0001
+    // The energy (RMS) criterion's P_L at P_B = p, if it can be met.
+    let energy_l = |p: usize| -> Option<usize> { (0..=probe.lmax).find(|&l| trunc(l, p) <= target) };
+    let meets = |d: &DirectionalEstimate, rms: f64| {
+        rms <= rms_epsilon * 1.0001 && d.mean_relative <= epsilon * 1.0001 && d.max_over_peak <= PEAK_FRACTION * epsilon * 1.0001
+    };
+    let views: Vec<usize> = match view_lmax {
+        Some(p) => vec![p],
+        None => (0..=probe_p).collect(),
     };
     let mut fallback = false;
-    let (l, p) = match (lmax, view_lmax) {
-        (Some(l), Some(p)) => (l, p),
-        (None, Some(p)) => (smallest_l(p).unwrap_or(probe.lmax.max(l_dir).min(l_cap)), p),
-        (Some(l), None) => (l, (0..=probe_p).find(|&p| trunc(l, p) <= target).unwrap_or(probe_p)),
-        (None, None) => {
-            // The smallest map that meets the targets within the budget.
-            let mut best: Option<(u64, usize, usize)> = None;
-            for p in 0..=probe_p {
-                if let Some(l) = smallest_l(p) {
-                    let n = size.unwrap_or_else(|| grid_for(l, p));
-                    let bytes = map_bytes(p, n);
-                    let ok = bytes <= max_bytes && estimate_error(&probe, l, p, n, spectrum).total() <= rms_epsilon * 1.0001 && dir_ok(l, n);
-                    if ok && best.map_or(true, |b| bytes < b.0) {
-                        best = Some((bytes, l, p));
+    let (l, p, n) = if model.pairs.is_some() {
+        // The per-direction model sees both truncations (lighting and view) at every pair: for
+        // every P_B and split of ε between truncation and interpolation, the smallest P_L and
+        // grid that meet both targets; the smallest map of those (then the lowest P_L).
+        let grid = |l: usize, p: usize, floor: f64| -> usize { size.unwrap_or_else(|| model.grid_for(l, p, epsilon, floor).max(energy_grid(l, p)).min(largest_n(p)).max(2)) };
+        let mut best: Option<(u64, usize, usize, usize)> = None;
+        // When nothing meets ε: (worst ratio of estimate to target, bytes, l, p, n) of every
+        // candidate within the budget.
+        let mut misses: Vec<(f64, u64, usize, usize, usize)> = Vec::new();
+        for &p in &views {
+            let lr = energy_l(p);
+            for share in TRUNCATION_SPLITS {
+                let (l, reach) = match lmax {
+                    Some(l) => (l, true),
+                    None => {
+                        let (l, reach) = model.smallest_lmax(p, epsilon, share);
+                        (l.max(lr.unwrap_or(0)).min(l_cap), reach)
                     }
-                }
-            }
-            match best {
-                Some((_, l, p)) => (l, p),
-                None => {
-                    // Nothing meets ε within the budget (in practice: the view truncation of
-                    // microfacet models): for each P_B its P_L and the grid of the energy
-                    // criterion (a larger grid cannot mend the view error), and of those the
-                    // pair whose worst ratio of estimate to target (RMS, per-direction mean,
-                    // per-direction max) is smallest.
-                    let mut pick: Option<(f64, f64, u64, usize, usize)> = None;
-                    for p in 0..=probe_p {
-                        let l = smallest_l(p).unwrap_or(probe.lmax.max(l_dir)).min(l_cap);
-                        let n = size.unwrap_or_else(|| energy_grid(l, p));
-                        let d = model.estimate(l, n);
-                        let rms = estimate_error(&probe, l, p, n, spectrum).total() / rms_epsilon;
-                        let r = rms.max(d.mean_relative / epsilon).max(d.max_over_peak / (PEAK_FRACTION * epsilon));
-                        let bytes = map_bytes(p, n);
-                        // Ties (within 1 %) go to the lower RMS ratio (the per-direction part
-                        // does not see P_B), then to the smaller map.
-                        let better = |b: &(f64, f64, u64, usize, usize)| {
-                            r < 0.99 * b.0 || (r <= 1.01 * b.0 && (rms < 0.99 * b.1 || (rms <= 1.01 * b.1 && bytes < b.2)))
-                        };
-                        if pick.as_ref().map_or(true, better) {
-                            pick = Some((r, rms, bytes, l, p));
-                        }
+                };
+                let n = grid(l, p, 1.0 - share);
+                let d = model.estimate(l, p, n);
+                let rms = estimate_error(&probe, l, p, n, spectrum).total();
+                let bytes = map_bytes(p, n);
+                if reach && bytes <= max_bytes && meets(&d, rms) {
+                    if best.map_or(true, |b| bytes < b.0 || (bytes == b.0 && l < b.1)) {
+                        best = Some((bytes, l, p, n));
                     }
-                    let (_, _, _, l, p) = pick.expect("at least one candidate");
-                    fallback = true;
-                    (l, p)
+                } else if bytes <= max_bytes {
+                    let r = (d.mean_relative / epsilon).max(d.max_over_peak / (PEAK_FRACTION * epsilon)).max(rms / rms_epsilon);
+                    misses.push((r, bytes, l, p, n));
                 }
             }
         }
+        // Of the misses, the smallest map whose worst ratio is within 10 % of the best one (a
+        // map twice the size for a few percent of an estimate that misses anyway is no gain).
+        let r_best = misses.iter().fold(f64::INFINITY, |a, m| a.min(m.0));
+        let pick = misses.iter().filter(|m| m.0 <= 1.1 * r_best).min_by(|a, b| a.1.cmp(&b.1).then(a.2.cmp(&b.2)).then(a.0.total_cmp(&b.0)));
+        match (best, pick) {
+            (Some((_, l, p, n)), _) => (l, p, n),
+            (None, Some(&(_, _, l, p, n))) => (l, p, n),
+            (None, None) => {
+                // Nothing fits the budget at all (a tiny --max-mib): the largest grid it allows.
+                let p = views[0];
+                let l = lmax.unwrap_or_else(|| model.smallest_lmax(p, epsilon, 0.5).0.min(l_cap));
+                (l, p, size.unwrap_or_else(|| largest_n(p)))
+            }
+        }
+    } else {
+        // A spectrum without coefficients: the worst-case bound of the view average for P_L and
+        // the grid (shares 0.5 and 0.3 of ε), the energy criterion at 2ε/3 for P_B.
+        let l_dir = lmax.unwrap_or_else(|| model.smallest_lmax(0, epsilon, DIRECTION_TRUNCATION_SHARE).0);
+        let l_cap = l_cap.max(l_dir);
+        let grid_for = |l: usize, p: usize| -> usize { energy_grid(l, p).max(model.grid_for(l, p, epsilon, DIRECTION_INTERPOLATION_SHARE)).min(largest_n(p)) };
+        let smallest_l = |p: usize| -> Option<usize> { energy_l(p).map(|l| l.max(l_dir).min(l_cap)) };
+        let (l, p) = match (lmax, view_lmax) {
+            (Some(l), Some(p)) => (l, p),
+            (None, Some(p)) => (smallest_l(p).unwrap_or(probe.lmax.max(l_dir).min(l_cap)), p),
+            (Some(l), None) => (l, (0..=probe_p).find(|&p| trunc(l, p) <= target).unwrap_or(probe_p)),
+            (None, None) => {
+                let mut best: Option<(u64, usize, usize)> = None;
+                for p in 0..=probe_p {
+                    if let Some(l) = smallest_l(p) {
+                        let n = size.unwrap_or_else(|| grid_for(l, p));
+                        let bytes = map_bytes(p, n);
+                        let ok = bytes <= max_bytes && meets(&model.estimate(l, p, n), estimate_error(&probe, l, p, n, spectrum).total());
+                        if ok && best.map_or(true, |b| bytes < b.0) {
+                            best = Some((bytes, l, p));
+                        }
+                    }
+                }
+                match best {
+                    Some((_, l, p)) => (l, p),
+                    None => {
+                        // The pair whose worst ratio of estimate to target is smallest, with the
+                        // energy criterion's grid.
+                        let mut pick: Option<(f64, f64, u64, usize, usize)> = None;
+                        for p in 0..=probe_p {
+                            let l = smallest_l(p).unwrap_or(probe.lmax.max(l_dir)).min(l_cap);
+                            let n = size.unwrap_or_else(|| energy_grid(l, p));
+                            let d = model.estimate(l, p, n);
+                            let rms = estimate_error(&probe, l, p, n, spectrum).total() / rms_epsilon;
+                            let r = rms.max(d.mean_relative / epsilon).max(d.max_over_peak / (PEAK_FRACTION * epsilon));
+                            let bytes = map_bytes(p, n);
+                            let better = |b: &(f64, f64, u64, usize, usize)| {
+                                r < 0.99 * b.0 || (r <= 1.01 * b.0 && (rms < 0.99 * b.1 || (rms <= 1.01 * b.1 && bytes < b.2)))
+                            };
+                            if pick.as_ref().map_or(true, better) {
+                                pick = Some((r, rms, bytes, l, p));
+                            }
+                        }
+                        let (_, _, _, l, p) = pick.expect("at least one candidate");
+                        fallback = true;
+                        (l, p)
+                    }
+                }
+            }
+        };
+        (l, p, size.unwrap_or_else(|| if fallback { energy_grid(l, p) } else { grid_for(l, p) }))
     };
-    let n = size.unwrap_or_else(|| if fallback { energy_grid(l, p) } else { grid_for(l, p) });
     let estimate = estimate_error(&probe, l, p, n, spectrum);
-    let directional = model.estimate(l, n);
+    let directional = model.estimate(l, p, n);
     // The probe cannot see view degrees above its own: trust the view part of the estimate only
-    // when the probe's last view band is itself small.
-    let reliable = probe_p == 0 || trunc(probe.lmax, probe_p - 1) < 0.5 * target;
-    let meets_target = estimate.total() <= rms_epsilon * 1.0001
-        && directional.mean_relative <= epsilon * 1.0001
-        && directional.max_over_peak <= PEAK_FRACTION * epsilon * 1.0001;
+    // when the probe's last view bands are themselves small (in the energy measure, and per
+    // pair: the estimate two view degrees below the probe's is not much above it).
+    let energy_ok = probe_p == 0 || trunc(probe.lmax, probe_p - 1) < 0.5 * target;
+    let pairs_ok = model.pairs.is_none() || p + 2 <= probe_p || probe_p < 2 || {
+        let below = model.estimate(l, probe_p - 2, n);
+        let at = model.estimate(l, probe_p, n);
+        below.mean_parts[0] - at.mean_parts[0] < 0.25 * epsilon && below.max_parts[0] - at.max_parts[0] < 0.25 * PEAK_FRACTION * epsilon
+    };
+    let reliable = energy_ok && pairs_ok;
+    let meets_target = meets(&directional, estimate.total());
     Ok(OrderChoice { lmax: l, view_lmax: p, size: n, estimate, directional, probe_lmax: probe.lmax, probe_view_lmax: probe.view_lmax, reliable, meets_target })
 }
 
@@ -943,6 +1168,32 @@ mod tests {
         // (What a truncation of the cached set would have given instead.)
         assert_ne!(coefficients(&b, 20, 6).unwrap().truncate(5, 2).data, want.data);
         assert!(Arc::ptr_eq(&got, &coefficients(&b, 5, 2).unwrap()), "an exact request is cached");
+    }
+
+    #[test]
+    fn pair_terms_sum_to_the_exact_coefficients() {
+        // The per-pair series of the error model equals the direct rotation of shrm's check
+        // (`exact_coefficients_at`, a full ShRotation of Rz(β)Ry(α)) at every order.
+        let brdf = Brdf::parse("ggx:alpha=0.4,f0=0.3/0.5/0.9").unwrap();
+        let (lk, pk) = (9, 4);
+        let probe = coefficients(&brdf, lk, pk).unwrap();
+        let mut rng = shlight_sh::rng::Rng::new(5);
+        let light = shlight_sh::ShCoeffs::from_vec(lk, 3, (0..num_coeffs(lk) * 3).map(|_| rng.next_f64() - 0.3).collect()).unwrap();
+        let slots: Vec<(Vec<f64>, usize, f64)> = (0..3).map(|c| ((0..num_coeffs(lk)).map(|i| light.as_slice()[i * 3 + c]).collect(), c, shlight_sh::irradiance::LUMINANCE[c])).collect();
+        for (alpha, beta) in [(0.3, 1.1), (2.0, 5.5), (0.0, 0.7)] {
+            let rot = shlight_sh::rotation::ShRotation::from_matrix(lk, &shlight_sh::rotation::matrix_from_euler_zyz(0.0, alpha, 0.0)).unwrap();
+            let wo = sample_view_coordinate(Frame::Reflection, 0.37, 0.81);
+            let mut c = vec![0.0; (lk + 1) * (pk + 1)];
+            pair_terms(&slots, &rot, &probe, lk, pk, beta, wo, &mut c);
+            let mut y = vec![0.0; num_coeffs(pk)];
+            shlight_sh::eval_basis(pk, wo, &mut y).unwrap();
+            for (pl, pb) in [(lk, pk), (5, 2), (0, 0)] {
+                let b = crate::shrm::exact_coefficients_at(&light, &probe, pl, pb, alpha, beta).unwrap();
+                let want: f64 = (0..num_coeffs(pb)).map(|i| y[i] * luminance(&b[i * 3..i * 3 + 3])).sum();
+                let got: f64 = (0..=pb).map(|p| (0..=pl).map(|l| c[p * (lk + 1) + l]).sum::<f64>()).sum();
+                assert!((got - want).abs() < 1e-10 * (1.0 + want.abs()), "α {alpha} β {beta} ({pl}, {pb}): {got} vs {want}");
+            }
+        }
     }
 
     #[test]
