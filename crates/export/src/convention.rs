@@ -29,6 +29,21 @@ pub fn reflect_z_sign(i: usize) -> f64 {
     }
 }
 
+/// `(−1)^m` for m > 0 and `(−1)^(|m|+1)` for m < 0 (1 for m = 0): `y_lm(−x, y, z) = sign ·
+/// y_lm(x, y, z)` (φ → π − φ: `cos mφ → (−1)^m cos mφ`, `sin |m|φ → (−1)^(|m|+1) sin |m|φ`). So
+/// the coefficients of `g(d) = f(−x, y, z)`, the lighting seen in a frame whose x axis is flipped
+/// (ours → Unity's as UnityGLTF and VGltf import glTF), are `sign · c_lm`: the functions odd in x.
+/// Its own inverse. For `lmax ≤ 2` it flips indices 3 (x), 4 (xy) and 7 (xz).
+pub fn reflect_x_sign(i: usize) -> f64 {
+    let (_, m) = sh_lm(i);
+    let odd = if m >= 0 { m % 2 == 1 } else { (-m) % 2 == 0 };
+    if odd {
+        -1.0
+    } else {
+        1.0
+    }
+}
+
 /// `Â_l` of the clamped cosine (`π, 2π/3, π/4, 0, −π/24`, …) for the band of flat index `i`:
 /// irradiance coefficients are `E_i = Â_l L_i`.
 pub fn ahat(i: usize) -> f64 {
@@ -104,6 +119,13 @@ mod tests {
         for i in 0..n {
             assert!((b[i] - reflect_z_sign(i) * a[i]).abs() < 1e-13, "i {i}");
         }
+        let mut c = vec![0.0; n];
+        eval_basis(lmax, [-d[0], d[1], d[2]], &mut c).unwrap();
+        for i in 0..n {
+            assert!((c[i] - reflect_x_sign(i) * a[i]).abs() < 1e-13, "x flip, i {i}");
+        }
+        let x_flipped: Vec<usize> = (0..9).filter(|&i| reflect_x_sign(i) < 0.0).collect();
+        assert_eq!(x_flipped, vec![3, 4, 7]);
         let flipped: Vec<usize> = (0..9).filter(|&i| reflect_z_sign(i) < 0.0).collect();
         assert_eq!(flipped, vec![2, 5, 7]);
         let cs: Vec<usize> = (0..9).filter(|&i| condon_shortley_sign(i) < 0.0).collect();

@@ -87,8 +87,18 @@ pub struct ExportOptions {
     /// Shader targets only: cut (with a note) or zero-extend to this `lmax` (≤ [`MAX_SHADER_LMAX`])
     /// before generating code. `None`: the file's `lmax`. Ignored by nine-coefficient targets.
     pub lmax: Option<usize>,
-    /// A name for the light or probe (`name` in three.js and glTF, a comment in shaders).
+    /// A name for the light or probe (`name` in three.js and glTF); in shaders the prefix of every
+    /// global identifier (`sky` → `sky_irradiance`, `SKY_COEFFS`), so two probes can share one
+    /// shader (see [`shader::check_prefix`]). `None`: "shlight".
     pub name: Option<String>,
+    /// Shader targets: a constant array (default) or a uniform the application fills.
+    pub storage: shader::Storage,
+    /// Shader targets: pre-scaled coefficients (`Â_l/π` and the basis constants folded in).
+    pub prescaled: bool,
+    /// WGSL with uniform storage: `@group(G) @binding(B)`; `None`: (0, 0).
+    pub wgsl_binding: Option<(u32, u32)>,
+    /// Unity: the axis conversion of the scene's glTF importer (default UniGLTF's z flip).
+    pub unity_import: unity::UnityImport,
 }
 
 /// The exported text and what the user should be told about it (truncation, grey replication…).
@@ -156,8 +166,17 @@ pub fn export(target: Target, file: &CoeffsFile, opts: &ExportOptions) -> Result
     let text = match target {
         Target::ThreeJs => threejs::export(&rgb, name),
         Target::Gltf => gltf::export(&rgb, name),
-        Target::Unity => unity::export(&rgb),
-        Target::Glsl | Target::Hlsl | Target::Wgsl => shader::export(target, &rgb, name, file.source.as_deref())?,
+        Target::Unity => unity::export(&rgb, opts.unity_import),
+        Target::Glsl | Target::Hlsl | Target::Wgsl => {
+            let so = shader::ShaderOptions {
+                name,
+                storage: opts.storage,
+                prescaled: opts.prescaled,
+                wgsl_binding: opts.wgsl_binding.unwrap_or((0, 0)),
+                source: file.source.as_deref(),
+            };
+            shader::export(target, &rgb, &so)?
+        }
     };
     Ok(Exported { text, notes })
 }

@@ -106,200 +106,515 @@ fn term_expr(t: &BasisTerm) -> String {
     }
 }
 
+/// Where a snippet keeps its coefficients.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Storage {
+    /// A constant array in the code (the probe is compiled in).
+    #[default]
+    Constant,
+    /// A uniform array the application fills (one shader, any probe): GLSL `uniform vec3 A[n]`
+    /// (`glUniform3fv`), HLSL `cbuffer P_SH { float4 A[n]; }`, WGSL `var<uniform> A:
+    /// array<vec4<f32>, n>` (16 bytes a coefficient, rgb then an unused w).
+    Uniform,
+}
+
+impl Storage {
+    /// The name on the command line (`--coeffs NAME`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Storage::Constant => "const",
+            Storage::Uniform => "uniform",
+        }
+    }
+}
+
+/// The shader-only choices of an export.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShaderOptions<'a> {
+    /// The prefix of every global identifier (`sky` → `sky_irradiance`, `SKY_COEFFS`); see
+    /// [`check_prefix`].
+    pub name: &'a str,
+    pub storage: Storage,
+    /// Pre-scaled coefficients (`s_i = Â_l/π · K_i · L_i` on integer polynomials `p_i`, Filament
+    /// cmgen's `--sh-shader` form) instead of radiance on the normalized basis.
+    pub prescaled: bool,
+    /// WGSL uniform storage: `@group(G) @binding(B)`.
+    pub wgsl_binding: (u32, u32),
+    /// Where the coefficients came from (printed in a comment).
+    pub source: Option<&'a str>,
+}
+
+impl Default for ShaderOptions<'_> {
+    fn default() -> Self {
+        ShaderOptions { name: "shlight", storage: Storage::Constant, prescaled: false, wgsl_binding: (0, 0), source: None }
+    }
+}
+
+/// Whether `name` can prefix identifiers in all three languages: ASCII letters, digits and `_`,
+/// starting with a letter, no `__` (reserved in GLSL and WGSL) and no trailing `_` (it would
+/// make one when joined), not `gl_…` (reserved in GLSL), at most 64 characters.
+pub fn check_prefix(name: &str) -> Result<(), ExportError> {
+    let ok = !name.is_empty()
+        && name.len() <= 64
+        && name.starts_with(|c: char| c.is_ascii_alphabetic())
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && !name.contains("__")
+        && !name.ends_with('_')
+        && !name.to_ascii_lowercase().starts_with("gl_");
+    if ok {
+        Ok(())
+    } else {
+        Err(ExportError::Value(format!(
+            "the name {name:?} cannot prefix shader identifiers: use ASCII letters, digits and '_' (starting with a letter, at most 64, no '__', no trailing '_', not 'gl_…'), e.g. --name sky"
+        )))
+    }
+}
+
+/// The integer polynomial `p_i` of a basis term and its constant: `y_i = K_i · p_i(x, y, z)`,
+/// where `p_i` has coprime integer coefficients and a positive leading one (`1, y, z, x, xy, yz,
+/// 3z²−1, xz, x²−y²` for l ≤ 2: Sloan's and Unity's polynomials; `5z³−3z`, … above). Returns
+/// `(K_i, q)` with `p_i = q(z) · T_m(x, y)`: `q` is the z part (dense in z) divided by the
+/// content of `T_m` (`S_2 = 2xy`, `S_4 = 4(x³y − xy³)`: ½ and ¼), so the code keeps the `C_m`,
+/// `S_m` recurrence.
+pub fn integer_polynomial(t: &BasisTerm) -> (f64, Vec<f64>) {
+    let lead = *t.poly.iter().rev().find(|c| **c != 0.0).expect("a basis polynomial is non-zero");
+    let monic: Vec<f64> = t.poly.iter().map(|c| c / lead).collect();
+    // Q_lm = d^m P_l/dz^m has rational coefficients with denominators dividing 2^l l!: the
+    // smallest multiplier that makes the monic polynomial integral is at most that.
+    let near_int = |v: f64| (v - v.round()).abs() < 1e-9 * v.abs().max(1.0);
+    let mult = (1..=100_000u32).map(f64::from).find(|k| monic.iter().all(|c| near_int(c * k))).expect("rational coefficients");
+    let content = trig_content(t.m);
+    let q: Vec<f64> = monic.iter().map(|c| (c * mult).round() / content).collect();
+    (lead / mult * content, q)
+}
+
+/// The gcd of the integer coefficients of `T_m`: 1 for `C_m` (its `x^m` has coefficient 1),
+/// `gcd_k C(|m|, k)` over odd k for `S_|m|` (2 for `S_2 = 2xy`, 4 for `S_4`).
+fn trig_content(m: i32) -> f64 {
+    if m >= 0 {
+        return 1.0;
+    }
+    let am = m.unsigned_abs() as u64;
+    let binom = |n: u64, k: u64| (1..=k).fold(1u64, |acc, j| acc * (n + 1 - j) / j);
+    let gcd = |mut a: u64, mut b: u64| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    (1..=am).step_by(2).map(|k| binom(am, k)).fold(0, gcd) as f64
+}
+
+/// The values a snippet's coefficient array holds, per coefficient (RGB): radiance `L_i`, or
+/// pre-scaled `s_i = Â_l/π · K_i · L_i` (zero where `Â_l = 0`).
+pub fn array_values(rgb: &ShCoeffs, prescaled: bool) -> Vec<[f64; 3]> {
+    let terms = basis_terms(rgb.lmax());
+    (0..rgb.num_coeffs())
+        .map(|i| {
+            let c = rgb.coeff(i);
+            let f = if prescaled { prescale_factor(&terms[i]) } else { 1.0 };
+            [f * c[0], f * c[1], f * c[2]]
+        })
+        .collect()
+}
+
+/// `s_i / L_i = Â_l/π · K_i`.
+fn prescale_factor(t: &BasisTerm) -> f64 {
+    crate::convention::ahat(t.index) / PI * integer_polynomial(t).0
+}
+
 struct Syntax {
     vec3: &'static str,
     /// `float` / `f32` scalar local declaration prefix, e.g. `float ` or `let `.
     local: &'static str,
     zero3: &'static str,
+    one3: &'static str,
 }
 
 fn syntax(t: Target) -> Syntax {
     match t {
-        Target::Glsl => Syntax { vec3: "vec3", local: "float ", zero3: "vec3(0.0)" },
-        Target::Hlsl => Syntax { vec3: "float3", local: "float ", zero3: "float3(0.0, 0.0, 0.0)" },
-        Target::Wgsl => Syntax { vec3: "vec3<f32>", local: "let ", zero3: "vec3<f32>(0.0)" },
+        Target::Glsl => Syntax { vec3: "vec3", local: "float ", zero3: "vec3(0.0)", one3: "vec3(1.0)" },
+        Target::Hlsl => Syntax { vec3: "float3", local: "float ", zero3: "float3(0.0, 0.0, 0.0)", one3: "float3(1.0, 1.0, 1.0)" },
+        Target::Wgsl => Syntax { vec3: "vec3<f32>", local: "let ", zero3: "vec3<f32>(0.0)", one3: "vec3<f32>(1.0)" },
         _ => unreachable!("shader targets only"),
     }
 }
 
+/// The global names of a snippet with prefix `p`.
+struct Names {
+    lmax: String,
+    array: String,
+    basis: String,
+    radiance: String,
+    irradiance: String,
+    diffuse: String,
+    cbuffer: String,
+}
+
+fn names(p: &str, prescaled: bool) -> Names {
+    let up = p.to_ascii_uppercase();
+    Names {
+        lmax: format!("{up}_LMAX"),
+        array: if prescaled { format!("{up}_PRESCALED_COEFFS") } else { format!("{up}_COEFFS") },
+        basis: if prescaled { format!("{p}_basis_poly") } else { format!("{p}_basis") },
+        radiance: format!("{p}_radiance"),
+        irradiance: format!("{p}_irradiance"),
+        diffuse: format!("{p}_diffuse"),
+        cbuffer: format!("{up}_SH"),
+    }
+}
+
+/// The marker of the comment line that lists a uniform array's values.
+const VALUES_MARK: &str = "values of ";
+
 /// Generate the snippet for radiance coefficients `rgb` (3 channels, lmax ≤ 4).
-pub fn export(target: Target, rgb: &ShCoeffs, name: &str, source: Option<&str>) -> Result<String, ExportError> {
+pub fn export(target: Target, rgb: &ShCoeffs, o: &ShaderOptions) -> Result<String, ExportError> {
     assert!(rgb.channels() == 3 && rgb.lmax() <= crate::MAX_SHADER_LMAX, "prepared by the caller");
-    if let Some(v) = rgb.as_slice().iter().find(|v| v.abs() > f32::MAX as f64) {
+    check_prefix(o.name)?;
+    let values = array_values(rgb, o.prescaled);
+    if let Some(v) = values.iter().flatten().find(|v| v.abs() > f32::MAX as f64) {
         return Err(ExportError::Value(format!("coefficient {v} is beyond the range of a 32-bit float")));
     }
     let lmax = rgb.lmax();
     let n = num_coeffs(lmax);
     let sx = syntax(target);
+    let nm = names(o.name, o.prescaled);
     let clean = |s: &str| s.chars().map(|c| if c.is_control() { ' ' } else { c }).collect::<String>();
     let lang = match target {
         Target::Glsl => "GLSL (3.30 / ES 3.00 and later)",
         Target::Hlsl => "HLSL (Shader Model 4 and later)",
         _ => "WGSL",
     };
+    let uniform = o.storage == Storage::Uniform;
+    // Uniform arrays in HLSL cbuffers and WGSL uniform buffers are float4/vec4 (16-byte stride).
+    let vec4_array = uniform && target != Target::Glsl;
+    let at = |i: usize| if vec4_array { format!("{}[{i}].xyz", nm.array) } else { format!("{}[{i}]", nm.array) };
     let mut s = String::new();
     let mut line = |l: &str| {
         s.push_str(l);
         s.push('\n');
     };
-    line(&format!("// shlight SH lighting \"{}\": {lang}, generated by `shlight export --to {}`.", clean(name), target.name()));
-    if let Some(src) = source {
+    let mut flags = format!("--to {}", target.name());
+    if o.name != "shlight" {
+        flags.push_str(&format!(" --name {}", o.name));
+    }
+    if uniform {
+        flags.push_str(" --coeffs uniform");
+    }
+    if o.prescaled {
+        flags.push_str(" --prescaled");
+    }
+    if uniform && target == Target::Wgsl && o.wgsl_binding != (0, 0) {
+        flags.push_str(&format!(" --wgsl-binding {},{}", o.wgsl_binding.0, o.wgsl_binding.1));
+    }
+    line(&format!("// shlight SH lighting \"{}\": {lang}, generated by `shlight export {flags}`.", o.name));
+    if let Some(src) = o.source {
         line(&format!("// Source: {}", clean(src)));
     }
-    line(&format!("// lmax {lmax} ({n} RGB radiance coefficients). Conventions (docs/formats.md):"));
-    line("//   real SH without the Condon-Shortley phase, index i = l(l+1)+m, coefficient c_i = integral of L y_i;");
-    line("//   directions in shlight's world frame: right-handed, +y up, -z forward (three.js and glTF world");
-    line(&format!("//   vectors as they are; from Unity's left-handed world pass {}(d.x, d.y, -d.z)).", sx.vec3));
-    line("// shlight_radiance(dir)         L(dir) = sum_i c_i y_i(dir)");
-    line("// shlight_irradiance(n)         E(n) = sum_i A_l c_i y_i(n), A_l = pi, 2pi/3, pi/4, 0, -pi/24");
-    line("// shlight_diffuse(n, albedo)    albedo * E(n) / pi (Lambertian exit radiance)");
+    let what = if o.prescaled { "pre-scaled irradiance/pi" } else { "radiance" };
+    line(&format!("// lmax {lmax} ({n} RGB {what} coefficients). Conventions (docs/formats.md, \"Engine exports\"):"));
+    line("//   real SH without the Condon-Shortley phase, index i = l(l+1)+m, radiance coefficient L_i = integral of L y_i;");
+    line("//   directions in shlight's world frame: right-handed, +y up, -z forward (three.js and glTF world vectors");
+    line(&format!(
+        "//   as they are; from Unity pass {v}(d.x, d.y, -d.z) for scenes imported by UniGLTF, {v}(-d.x, d.y, d.z) by UnityGLTF/VGltf).",
+        v = sx.vec3
+    ));
+    if o.prescaled {
+        line(&format!("// {}[i] = s_i = A_l/pi * K_i * L_i: A_l (pi, 2pi/3, pi/4, 0, -pi/24) and the basis constant K_i of", nm.array));
+        line(&format!("//   y_i = K_i p_i folded in, so that E(n)/pi = sum_i s_i p_i(n) with integer polynomials p_i ({}).", nm.basis));
+        line("//   (For lmax 2: p = 1, y, z, x, xy, yz, 3z^2-1, xz, x^2-y^2, the form of Filament cmgen --sh-shader.)");
+        line(&format!("// {}(n)         E(n) = pi * sum_i s_i p_i(n)", nm.irradiance));
+        line(&format!("// {}(n, albedo)    albedo * E(n) / pi (Lambertian exit radiance)", nm.diffuse));
+    } else {
+        line(&format!("// {}(dir)         L(dir) = sum_i L_i y_i(dir)", nm.radiance));
+        line(&format!("// {}(n)         E(n) = sum_i A_l L_i y_i(n), A_l = pi, 2pi/3, pi/4, 0, -pi/24", nm.irradiance));
+        line(&format!("// {}(n, albedo)    albedo * E(n) / pi (Lambertian exit radiance)", nm.diffuse));
+    }
     line("");
-    // Constants.
-    let n_s = n.to_string();
+    // Constants or uniforms.
     match target {
-        Target::Glsl => {
-            line(&format!("const int SHLIGHT_LMAX = {lmax};"));
-            line(&format!("const vec3 SHLIGHT_COEFFS[{n}] = vec3[{n}]("));
-        }
-        Target::Hlsl => {
-            line(&format!("static const int SHLIGHT_LMAX = {lmax};"));
-            line(&format!("static const float3 SHLIGHT_COEFFS[{n}] = {{"));
-        }
-        _ => {
-            line(&format!("const SHLIGHT_LMAX: i32 = {lmax};"));
-            line(&format!("const SHLIGHT_COEFFS: array<vec3<f32>, {n}> = array<vec3<f32>, {n}>("));
-        }
+        Target::Glsl => line(&format!("const int {} = {lmax};", nm.lmax)),
+        Target::Hlsl => line(&format!("static const int {} = {lmax};", nm.lmax)),
+        _ => line(&format!("const {}: i32 = {lmax};", nm.lmax)),
     }
-    for i in 0..n {
-        let c = rgb.coeff(i);
-        let (l, m) = sh_lm(i);
-        let sep = if i + 1 < n { "," } else { "" };
-        line(&format!("    {}({}, {}, {}){sep} // i = {i}: l = {l}, m = {m}", sx.vec3, lit(c[0]), lit(c[1]), lit(c[2])));
+    if uniform {
+        let per = if vec4_array { 4 } else { 3 };
+        let flat: Vec<String> = values.iter().flat_map(|v| {
+            let mut r: Vec<String> = v.iter().map(|x| lit(*x)).collect();
+            if per == 4 {
+                r.push("0.0e0".into());
+            }
+            r
+        }).collect();
+        let layout = if vec4_array { "r, g, b, 0 per coefficient (16 bytes each)" } else { "r, g, b per coefficient: glUniform3fv(location, n, values)" };
+        line(&format!("// The application sets {} ({layout}); this probe's {VALUES_MARK}{}:", nm.array, nm.array));
+        line(&format!("// [{}]", flat.join(", ")));
+        match target {
+            Target::Glsl => line(&format!("uniform vec3 {}[{n}];", nm.array)),
+            Target::Hlsl => {
+                line(&format!("cbuffer {} {{", nm.cbuffer));
+                line(&format!("    float4 {}[{n}]; // rgb in xyz", nm.array));
+                line("};");
+            }
+            _ => line(&format!(
+                "@group({}) @binding({}) var<uniform> {}: array<vec4<f32>, {n}>; // rgb in xyz",
+                o.wgsl_binding.0, o.wgsl_binding.1, nm.array
+            )),
+        }
+    } else {
+        match target {
+            Target::Glsl => line(&format!("const vec3 {a}[{n}] = vec3[{n}](", a = nm.array)),
+            Target::Hlsl => line(&format!("static const float3 {}[{n}] = {{", nm.array)),
+            _ => line(&format!("const {}: array<vec3<f32>, {n}> = array<vec3<f32>, {n}>(", nm.array)),
+        }
+        for (i, c) in values.iter().enumerate() {
+            let (l, m) = sh_lm(i);
+            let sep = if i + 1 < n { "," } else { "" };
+            line(&format!("    {}({}, {}, {}){sep} // i = {i}: l = {l}, m = {m}", sx.vec3, lit(c[0]), lit(c[1]), lit(c[2])));
+        }
+        line(if target == Target::Hlsl { "};" } else { ");" });
     }
-    line(if target == Target::Hlsl { "};" } else { ");" });
     line("");
-    // Basis.
+    // Basis: normalized y_i, or the integer polynomials p_i (0 for bands with A_l = 0).
     let terms = basis_terms(lmax);
     match target {
-        Target::Glsl => line(&format!("void shlight_basis(vec3 d, out float b[{n}]) {{")),
-        Target::Hlsl => line(&format!("void shlight_basis(float3 d, out float b[{n}]) {{")),
+        Target::Glsl => line(&format!("void {}(vec3 d, out float b[{n}]) {{", nm.basis)),
+        Target::Hlsl => line(&format!("void {}(float3 d, out float b[{n}]) {{", nm.basis)),
         _ => {
-            line(&format!("fn shlight_basis(d: vec3<f32>) -> array<f32, {n}> {{"));
+            line(&format!("fn {}(d: vec3<f32>) -> array<f32, {n}> {{", nm.basis));
             line(&format!("    var b: array<f32, {n}>;"));
         }
     }
+    let used = |t: &BasisTerm| !o.prescaled || crate::convention::ahat(t.index) != 0.0;
+    let top = terms.iter().filter(|t| used(t)).map(|t| t.l).max().unwrap_or(0);
     let loc = sx.local;
     line(&format!("    {loc}x = d.x;"));
     line(&format!("    {loc}y = d.y;"));
     line(&format!("    {loc}z = d.z;"));
-    if lmax >= 2 {
+    if top >= 2 {
         line(&format!("    {loc}z2 = z * z;"));
     }
-    if lmax >= 1 {
+    if top >= 1 {
         line(&format!("    {loc}c1 = x;"));
         line(&format!("    {loc}s1 = y;"));
     }
-    for m in 2..=lmax {
+    for m in 2..=top {
         line(&format!("    {loc}c{m} = x * c{p} - y * s{p};", p = m - 1));
         line(&format!("    {loc}s{m} = x * s{p} + y * c{p};", p = m - 1));
     }
     for t in &terms {
-        line(&format!("    b[{}] = {};", t.index, term_expr(t)));
+        if !used(t) {
+            line(&format!("    b[{}] = 0.0; // A_{} = 0", t.index, t.l));
+        } else if o.prescaled {
+            let p = BasisTerm { poly: integer_polynomial(t).1, ..t.clone() };
+            line(&format!("    b[{}] = {};", t.index, term_expr(&p)));
+        } else {
+            line(&format!("    b[{}] = {};", t.index, term_expr(t)));
+        }
     }
     if target == Target::Wgsl {
         line("    return b;");
     }
     line("}");
     line("");
-    // Radiance and irradiance.
-    for (fname, arg, acc, with_ahat) in [("shlight_radiance", "dir", "r", false), ("shlight_irradiance", "n", "e", true)] {
+    let head = |fname: &str, args: &[&str]| -> String {
         match target {
             Target::Wgsl => {
-                line(&format!("fn {fname}({arg}: vec3<f32>) -> vec3<f32> {{"));
-                line(&format!("    let b = shlight_basis(normalize({arg}));"));
-                line(&format!("    var {acc} = {};", sx.zero3));
+                let a: Vec<String> = args.iter().map(|a| format!("{a}: vec3<f32>")).collect();
+                format!("fn {fname}({}) -> vec3<f32> {{", a.join(", "))
             }
             _ => {
-                line(&format!("{v} {fname}({v} {arg}) {{", v = sx.vec3));
-                line(&format!("    float b[{n_s}];"));
-                line(&format!("    shlight_basis(normalize({arg}), b);"));
-                line(&format!("    {v} {acc} = {};", sx.zero3, v = sx.vec3));
+                let a: Vec<String> = args.iter().map(|a| format!("{} {a}", sx.vec3)).collect();
+                format!("{v} {fname}({}) {{", a.join(", "), v = sx.vec3)
             }
         }
-        let factors = shlight_sh::zonal::clamped_cosine_factors(lmax);
-        for i in 0..n {
-            if !with_ahat {
-                line(&format!("    {acc} += SHLIGHT_COEFFS[{i}] * b[{i}];"));
-            } else {
-                let a = factors[sh_lm(i).0];
-                if a != 0.0 {
-                    line(&format!("    {acc} += SHLIGHT_COEFFS[{i}] * ({} * b[{i}]);", litp(a)));
-                }
-            }
+    };
+    let basis_call = |arg: &str| -> Vec<String> {
+        match target {
+            Target::Wgsl => vec![format!("    let b = {}(normalize({arg}));", nm.basis)],
+            _ => vec![format!("    float b[{n}];"), format!("    {}(normalize({arg}), b);", nm.basis)],
         }
-        line(&format!("    return {acc};"));
+    };
+    let acc_decl = |acc: &str| match target {
+        Target::Wgsl => format!("    var {acc} = {};", sx.zero3),
+        _ => format!("    {v} {acc} = {};", sx.zero3, v = sx.vec3),
+    };
+    if o.prescaled {
+        // diffuse = albedo · Σ s_i p_i(n); irradiance = π · diffuse(n, 1).
+        line(&head(&nm.diffuse, &["n", "albedo"]));
+        for l in basis_call("n") {
+            line(&l);
+        }
+        line(&acc_decl("e"));
+        for t in terms.iter().filter(|t| used(t)) {
+            line(&format!("    e += {} * b[{}];", at(t.index), t.index));
+        }
+        line("    return albedo * e;");
         line("}");
         line("");
+        line(&head(&nm.irradiance, &["n"]));
+        line(&format!("    return {}(n, {}) * {};", nm.diffuse, sx.one3, lit(PI)));
+        line("}");
+    } else {
+        let factors = shlight_sh::zonal::clamped_cosine_factors(lmax);
+        for (fname, arg, acc, with_ahat) in [(&nm.radiance, "dir", "r", false), (&nm.irradiance, "n", "e", true)] {
+            line(&head(fname, &[arg]));
+            for l in basis_call(arg) {
+                line(&l);
+            }
+            line(&acc_decl(acc));
+            for i in 0..n {
+                if !with_ahat {
+                    line(&format!("    {acc} += {} * b[{i}];", at(i)));
+                } else {
+                    let a = factors[sh_lm(i).0];
+                    if a != 0.0 {
+                        line(&format!("    {acc} += {} * ({} * b[{i}]);", at(i), litp(a)));
+                    }
+                }
+            }
+            line(&format!("    return {acc};"));
+            line("}");
+            line("");
+        }
+        line(&head(&nm.diffuse, &["n", "albedo"]));
+        line(&format!("    return albedo * {}(n) * {};", nm.irradiance, lit(1.0 / PI)));
+        line("}");
     }
-    match target {
-        Target::Wgsl => line("fn shlight_diffuse(n: vec3<f32>, albedo: vec3<f32>) -> vec3<f32> {"),
-        _ => line(&format!("{v} shlight_diffuse({v} n, {v} albedo) {{", v = sx.vec3)),
-    }
-    line(&format!("    return albedo * shlight_irradiance(n) * {};", lit(1.0 / PI)));
-    line("}");
     Ok(s)
 }
 
-/// Parse a snippet written by [`export`] back into its radiance coefficients (our frame, RGB).
-pub fn import(target: Target, text: &str) -> Result<ShCoeffs, ExportError> {
+/// What a snippet holds, as read back by [`read_snippet`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Snippet {
+    /// The identifier prefix as the constants spell it (upper case).
+    pub prefix: String,
+    pub lmax: usize,
+    pub storage: Storage,
+    pub prescaled: bool,
+    /// The array's name (`P_COEFFS` or `P_PRESCALED_COEFFS`) and values (RGB), from its
+    /// initializer, or for uniform snippets from the comment that lists the probe's values.
+    pub array: String,
+    pub values: Vec<[f64; 3]>,
+}
+
+/// Identifiers of `code` with their byte offsets.
+fn identifiers(code: &str) -> Vec<(usize, &str)> {
+    let b = code.as_bytes();
+    let mut out = Vec::new();
+    let mut k = 0;
+    while k < b.len() {
+        if b[k].is_ascii_alphabetic() || b[k] == b'_' {
+            let st = k;
+            while k < b.len() && (b[k].is_ascii_alphanumeric() || b[k] == b'_') {
+                k += 1;
+            }
+            out.push((st, &code[st..k]));
+        } else if b[k].is_ascii_digit() {
+            // Skip numbers whole (so the `e` of `1.0e-3` is not an identifier).
+            while k < b.len() && (b[k].is_ascii_alphanumeric() || b[k] == b'.' || ((b[k] == b'-' || b[k] == b'+') && (b[k - 1] == b'e' || b[k - 1] == b'E'))) {
+                k += 1;
+            }
+        } else {
+            k += 1;
+        }
+    }
+    out
+}
+
+/// Parse a snippet written by [`export`]: its prefix, lmax, variant and coefficient array.
+pub fn read_snippet(target: Target, text: &str) -> Result<Snippet, ExportError> {
     let bad = |s: &str| ExportError::Parse(format!("not a shlight {} snippet: {s}", target.name()));
     // Drop `//` comments first.
     let code: String = text.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
-    let lmax_at = code.find("SHLIGHT_LMAX").ok_or_else(|| bad("no SHLIGHT_LMAX constant"))?;
+    let ids = identifiers(&code);
+    let (lmax_at, lmax_id) = *ids.iter().find(|(_, id)| id.len() > 5 && id.ends_with("_LMAX")).ok_or_else(|| bad("no <NAME>_LMAX constant"))?;
+    let prefix = lmax_id.trim_end_matches("_LMAX").to_string();
     let rest = &code[lmax_at..];
-    let (eq, semi) = (rest.find('=').ok_or_else(|| bad("SHLIGHT_LMAX has no value"))?, rest.find(';').ok_or_else(|| bad("SHLIGHT_LMAX is not terminated"))?);
+    let (eq, semi) = (rest.find('=').ok_or_else(|| bad("the LMAX constant has no value"))?, rest.find(';').ok_or_else(|| bad("the LMAX constant is not terminated"))?);
     if eq > semi {
-        return Err(bad("SHLIGHT_LMAX has no value"));
+        return Err(bad("the LMAX constant has no value"));
     }
-    let lmax: usize = rest[eq + 1..semi].trim().parse().map_err(|_| bad("SHLIGHT_LMAX is not an integer"))?;
+    let lmax: usize = rest[eq + 1..semi].trim().parse().map_err(|_| bad("the LMAX constant is not an integer"))?;
     if lmax > crate::MAX_SHADER_LMAX {
-        return Err(bad("SHLIGHT_LMAX is out of range"));
-    }
-    let arr_at = code.find("SHLIGHT_COEFFS").ok_or_else(|| bad("no SHLIGHT_COEFFS array"))?;
-    let rest = &code[arr_at..];
-    let eq = rest.find('=').ok_or_else(|| bad("SHLIGHT_COEFFS has no initializer"))?;
-    let end = rest[eq..].find(';').ok_or_else(|| bad("SHLIGHT_COEFFS is not terminated"))? + eq;
-    let init = &rest[eq + 1..end];
-    // Innermost parenthesized groups are the vector constructors' arguments.
-    let mut rows = Vec::new();
-    let mut open = None;
-    for (k, ch) in init.char_indices() {
-        match ch {
-            '(' => open = Some(k),
-            ')' => {
-                if let Some(o) = open.take() {
-                    rows.push(&init[o + 1..k]);
-                }
-            }
-            _ => {}
-        }
+        return Err(bad("the LMAX constant is out of range"));
     }
     let n = num_coeffs(lmax);
-    if rows.len() != n {
-        return Err(bad(&format!("SHLIGHT_COEFFS has {} vectors, but lmax {lmax} needs {n}", rows.len())));
-    }
-    let mut data = Vec::with_capacity(3 * n);
-    for (i, r) in rows.iter().enumerate() {
-        let vals: Vec<&str> = r.split(',').map(str::trim).collect();
-        if vals.len() != 3 {
-            return Err(bad(&format!("coefficient {i} does not have three components")));
+    let raw = format!("{prefix}_COEFFS");
+    let pre = format!("{prefix}_PRESCALED_COEFFS");
+    let (arr_at, array) = ids
+        .iter()
+        .find(|(_, id)| *id == raw || *id == pre)
+        .map(|(k, id)| (*k, id.to_string()))
+        .ok_or_else(|| bad(&format!("no {raw} or {pre} array")))?;
+    let prescaled = array == pre;
+    let decl = &code[arr_at..];
+    let semi = decl.find(';').ok_or_else(|| bad("the array is not terminated"))?;
+    let (storage, values) = match decl[..semi].find('=') {
+        Some(eq) => {
+            // Innermost parenthesized groups are the vector constructors' arguments.
+            let init = &decl[eq + 1..semi];
+            let mut rows = Vec::new();
+            let mut open = None;
+            for (k, ch) in init.char_indices() {
+                match ch {
+                    '(' => open = Some(k),
+                    ')' => {
+                        if let Some(o) = open.take() {
+                            rows.push(&init[o + 1..k]);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            if rows.len() != n {
+                return Err(bad(&format!("{array} has {} vectors, but lmax {lmax} needs {n}", rows.len())));
+            }
+            let mut values = Vec::with_capacity(n);
+            for (i, r) in rows.iter().enumerate() {
+                let vals: Vec<&str> = r.split(',').map(str::trim).collect();
+                if vals.len() != 3 {
+                    return Err(bad(&format!("coefficient {i} does not have three components")));
+                }
+                let mut v = [0.0; 3];
+                for (k, s) in vals.iter().enumerate() {
+                    v[k] = s.parse().map_err(|_| bad(&format!("coefficient {i}: '{s}' is not a number")))?;
+                }
+                values.push(v);
+            }
+            (Storage::Constant, values)
         }
-        for v in vals {
-            let x: f64 = v.parse().map_err(|_| bad(&format!("coefficient {i}: '{v}' is not a number")))?;
-            data.push(x);
+        None => {
+            // A uniform: the values are in the comment line after "values of NAME:".
+            let mark = format!("{VALUES_MARK}{array}:");
+            let mut lines = text.lines().skip_while(|l| !l.contains(&mark));
+            lines.next().ok_or_else(|| bad(&format!("a uniform {array} without the comment that lists its values")))?;
+            let list = lines.next().unwrap_or("").trim().trim_start_matches("//").trim();
+            let inner = list.strip_prefix('[').and_then(|l| l.strip_suffix(']')).ok_or_else(|| bad("the values comment is not a [..] list"))?;
+            let nums: Vec<f64> = inner.split(',').map(|v| v.trim().parse::<f64>().map_err(|_| bad(&format!("'{}' in the values comment is not a number", v.trim())))).collect::<Result<_, _>>()?;
+            let per = if target == Target::Glsl { 3 } else { 4 };
+            if nums.len() != per * n {
+                return Err(bad(&format!("the values comment has {} numbers, lmax {lmax} needs {}", nums.len(), per * n)));
+            }
+            (Storage::Uniform, nums.chunks(per).map(|c| [c[0], c[1], c[2]]).collect())
+        }
+    };
+    Ok(Snippet { prefix, lmax, storage, prescaled, array, values })
+}
+
+/// Parse a snippet written by [`export`] back into its radiance coefficients (our frame, RGB).
+/// Pre-scaled snippets are divided by their factors; bands with `Â_l = 0` (l = 3) come back 0.
+pub fn import(target: Target, text: &str) -> Result<ShCoeffs, ExportError> {
+    let s = read_snippet(target, text)?;
+    let terms = basis_terms(s.lmax);
+    let mut data = Vec::with_capacity(3 * s.values.len());
+    for (t, v) in terms.iter().zip(&s.values) {
+        let f = if s.prescaled { prescale_factor(t) } else { 1.0 };
+        for x in v {
+            data.push(if f == 0.0 { 0.0 } else { x / f });
         }
     }
-    Ok(ShCoeffs::from_vec(lmax, 3, data).expect("sizes match"))
+    Ok(ShCoeffs::from_vec(s.lmax, 3, data).expect("sizes match"))
 }
 
 #[cfg(test)]

@@ -15,28 +15,80 @@
 //! `s4 = 0.273137 L4`, `s5 = −0.273137 L5`, `s6 = 0.078848 L6`, `s7 = −0.273137 L7`,
 //! `s8 = 0.136569 L8` (`1/(2√π)`, `1/√(3π)`, `√15/(8√π)`, `√5/(16√π)`, `√15/(16√π)`).
 //!
-//! **Frame.** Unity is left-handed, +y up, +z forward; ours is right-handed, +y up, −z forward.
-//! A direction `(x, y, z)` of ours is `(x, y, −z)` in Unity, so the Unity function is
-//! `f_U(d) = f(x, y, −z)`, whose coefficients are `(−1)^(l+m) L_lm` (a reflection, not a rotation:
-//! indices 2, 5, 7 change sign). Unity's polynomial basis has no Condon–Shortley phase (all its
-//! polynomials enter with +), like ours.
-use crate::convention::{ahat, reflect_z_sign, INV_PI, POLY_CONST};
+//! **Frame.** Unity is left-handed, +y up, +z forward; ours (glTF's) is right-handed, +y up, −z
+//! forward. Which reflection turns one into the other depends on how the scene came into Unity
+//! ([`UnityImport`]): UniGLTF (the default here) maps glTF's `(x, y, z)` to Unity's `(x, y, −z)`,
+//! so the Unity function is `f_U(d) = f(x, y, −z)`, coefficients `(−1)^(l+m) L_lm` (indices 2, 5,
+//! 7 change sign); UnityGLTF and VGltf map it to `(−x, y, z)`, coefficients with the functions odd
+//! in x negated (indices 3, 4, 7). The two differ by a 180° turn about y, so a probe exported for
+//! the wrong importer lights the scene from behind. Unity's polynomial basis has no
+//! Condon–Shortley phase (all its polynomials enter with +), like ours.
+use crate::convention::{ahat, reflect_x_sign, reflect_z_sign, INV_PI, POLY_CONST};
 use crate::json::{self, num, obj, to_pretty, val};
 use crate::ExportError;
 
 use shlight_sh::ShCoeffs;
 
-/// The factor `s_i / L_i` for each of the nine coefficients (sign of the z flip included).
-pub fn factors() -> [f64; 9] {
-    std::array::from_fn(|i| reflect_z_sign(i) * ahat(i) * INV_PI * POLY_CONST[i])
+/// How the Unity scene's glTF importer converted glTF's frame (ours) into Unity's.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum UnityImport {
+    /// UniGLTF (and UniVRM): glTF `(x, y, z)` → Unity `(x, y, −z)`. The default.
+    #[default]
+    UniGltf,
+    /// UnityGLTF (Khronos / Prefrontal Cortex) and VGltf: glTF `(x, y, z)` → Unity `(−x, y, z)`.
+    UnityGltf,
+}
+
+impl UnityImport {
+    pub const ALL: [UnityImport; 2] = [UnityImport::UniGltf, UnityImport::UnityGltf];
+
+    /// The name on the command line (`--unity-import NAME`) and in the export's `gltfImport`.
+    pub fn name(self) -> &'static str {
+        match self {
+            UnityImport::UniGltf => "unigltf",
+            UnityImport::UnityGltf => "unitygltf",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<UnityImport> {
+        UnityImport::ALL.into_iter().find(|u| u.name().eq_ignore_ascii_case(s))
+    }
+
+    /// Unity's direction of our direction `d`.
+    pub fn to_unity(self, d: [f64; 3]) -> [f64; 3] {
+        match self {
+            UnityImport::UniGltf => [d[0], d[1], -d[2]],
+            UnityImport::UnityGltf => [-d[0], d[1], d[2]],
+        }
+    }
+
+    /// The sign of coefficient `i` under the frame change (its own inverse).
+    pub fn sign(self, i: usize) -> f64 {
+        match self {
+            UnityImport::UniGltf => reflect_z_sign(i),
+            UnityImport::UnityGltf => reflect_x_sign(i),
+        }
+    }
+
+    fn frame_text(self) -> &'static str {
+        match self {
+            UnityImport::UniGltf => "Unity: left-handed, +y up, +z forward; shlight's (glTF's) (x, y, z) is Unity's (x, y, -z), as UniGLTF imports glTF",
+            UnityImport::UnityGltf => "Unity: left-handed, +y up, +z forward; shlight's (glTF's) (x, y, z) is Unity's (-x, y, z), as UnityGLTF and VGltf import glTF",
+        }
+    }
+}
+
+/// The factor `s_i / L_i` for each of the nine coefficients (sign of the frame flip included).
+pub fn factors(import: UnityImport) -> [f64; 9] {
+    std::array::from_fn(|i| import.sign(i) * ahat(i) * INV_PI * POLY_CONST[i])
 }
 
 /// Names of the seven shader constants, in the order [`shader_constants`] returns them.
 pub const CONSTANT_NAMES: [&str; 7] = ["unity_SHAr", "unity_SHAg", "unity_SHAb", "unity_SHBr", "unity_SHBg", "unity_SHBb", "unity_SHC"];
 
 /// `SphericalHarmonicsL2` values `sh[rgb][coefficient]` of radiance coefficients in our frame.
-pub fn spherical_harmonics_l2(rgb: &ShCoeffs) -> [[f64; 9]; 3] {
-    let f = factors();
+pub fn spherical_harmonics_l2(rgb: &ShCoeffs, import: UnityImport) -> [[f64; 9]; 3] {
+    let f = factors(import);
     std::array::from_fn(|c| std::array::from_fn(|i| f[i] * rgb.get(i, c)))
 }
 
@@ -48,9 +100,9 @@ pub fn shader_constants(sh: &[[f64; 9]; 3]) -> [[f64; 4]; 7] {
 }
 
 /// Export nine RGB radiance coefficients as Unity `SphericalHarmonicsL2` data and shader constants.
-pub fn export(rgb: &ShCoeffs) -> String {
+pub fn export(rgb: &ShCoeffs, import: UnityImport) -> String {
     assert!(rgb.lmax() == 2 && rgb.channels() == 3, "prepared by the caller");
-    let sh = spherical_harmonics_l2(rgb);
+    let sh = spherical_harmonics_l2(rgb, import);
     let consts = shader_constants(&sh);
     let constants = obj(CONSTANT_NAMES.iter().zip(consts).map(|(name, v)| (*name, val(v.map(num).to_vec()))).collect());
     let sh_rows: Vec<Vec<f64>> = sh.iter().map(|r| r.iter().map(|v| num(*v)).collect()).collect();
@@ -58,7 +110,8 @@ pub fn export(rgb: &ShCoeffs) -> String {
         ("type", val("UnityEngine.Rendering.SphericalHarmonicsL2")),
         ("generator", val("shlight export --to unity")),
         ("layout", val("sh[rgb][coefficient], coefficients L00, L1-1, L10, L11, L2-2, L2-1, L20, L21, L22; set with sh[rgb, coefficient] = value")),
-        ("frame", val("Unity: left-handed, +y up, +z forward (shlight's frame with z flipped)")),
+        ("frame", val(import.frame_text())),
+        ("gltfImport", val(import.name())),
         (
             "evaluation",
             val("ShadeSH9(n) = E(n)/pi = s0 + s1 y + s2 z + s3 x + s4 xy + s5 yz + s6 (3z^2 - 1) + s7 xz + s8 (x^2 - y^2), linear colour"),
@@ -70,10 +123,17 @@ pub fn export(rgb: &ShCoeffs) -> String {
 }
 
 /// Parse Unity data written by [`export`] back into radiance coefficients in our frame (lmax 2,
-/// RGB). Reads `sh` when present, else unpacks `shaderConstants`.
+/// RGB). Reads `sh` when present, else unpacks `shaderConstants`; undoes the frame change that
+/// `gltfImport` names (absent: `unigltf`, what exports before the key wrote).
 pub fn import(text: &str) -> Result<ShCoeffs, ExportError> {
     let v = json::parse(text)?;
     let obj = v.as_object().ok_or_else(|| ExportError::Parse("expected a JSON object".into()))?;
+    let gltf_import = match obj.get("gltfImport") {
+        None => UnityImport::UniGltf,
+        Some(g) => g.as_str().and_then(UnityImport::from_name).ok_or_else(|| {
+            ExportError::Parse(format!("\"gltfImport\" is {g}, expected \"unigltf\" or \"unitygltf\""))
+        })?,
+    };
     let sh: [[f64; 9]; 3] = if let Some(sh) = obj.get("sh") {
         let m = json::matrix(sh, 3, 9, "\"sh\"")?;
         std::array::from_fn(|c| std::array::from_fn(|i| m[9 * c + i]))
@@ -94,7 +154,7 @@ pub fn import(text: &str) -> Result<ShCoeffs, ExportError> {
     } else {
         return Err(ExportError::Parse("no \"sh\" array and no \"shaderConstants\" (Unity SphericalHarmonicsL2 data)".into()));
     };
-    let f = factors();
+    let f = factors(gltf_import);
     let mut data = Vec::with_capacity(27);
     for i in 0..9 {
         for row in &sh {
@@ -111,7 +171,7 @@ mod tests {
     #[test]
     fn stated_factors() {
         let want = [0.282095, 0.325735, -0.325735, 0.325735, 0.273137, -0.273137, 0.078848, -0.273137, 0.136569];
-        for (f, w) in factors().iter().zip(want) {
+        for (f, w) in factors(UnityImport::UniGltf).iter().zip(want) {
             assert!((f - w).abs() < 5e-7, "{f} vs {w}");
         }
         let pi = std::f64::consts::PI;
@@ -122,7 +182,11 @@ mod tests {
             5f64.sqrt() / (16.0 * pi.sqrt()),
             15f64.sqrt() / (16.0 * pi.sqrt()),
         ];
-        let f = factors();
+        let f = factors(UnityImport::UniGltf);
+        // UnityGLTF: the same magnitudes, the x-odd functions (3, 4, 7) negated instead of 2, 5, 7.
+        let g = factors(UnityImport::UnityGltf);
+        let signs: Vec<f64> = (0..9).map(|i| g[i] / f[i]).collect();
+        assert_eq!(signs, vec![1.0, 1.0, -1.0, -1.0, -1.0, -1.0, 1.0, 1.0, 1.0]);
         for (i, c) in [(0, closed[0]), (1, closed[1]), (4, closed[2]), (6, closed[3]), (8, closed[4])] {
             assert!((f[i] - c).abs() < 1e-15, "i {i}");
         }

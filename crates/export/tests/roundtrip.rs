@@ -78,7 +78,7 @@ fn importers_reject_foreign_text() {
         (Target::Gltf, "{\"irradianceCoefficients\": [[1, 2, 3]]}", "9"),
         (Target::Gltf, "{\"irradianceCoefficients\": [[1,0,0],[0,0,0],[0,0,0],[0,0,0],[0,0,0],[0,0,0],[0,0,0],[0,0,0],[0,0,0]], \"rotation\": [0, 0.7071, 0, 0.7071]}", "rotation"),
         (Target::Unity, "{\"sh\": [[1, 2]]}", "rows"),
-        (Target::Glsl, "void main() {}", "SHLIGHT_LMAX"),
+        (Target::Glsl, "void main() {}", "_LMAX constant"),
         (Target::Wgsl, "const SHLIGHT_LMAX: i32 = 1;\nconst SHLIGHT_COEFFS = array<vec3<f32>, 1>(vec3<f32>(1.0, 2.0, 3.0));", "needs 4"),
     ];
     for (t, text, want) in cases {

@@ -5,7 +5,8 @@
 //! through its HLSL front end) and `naga` (WGSL), each skipped with a note when not installed.
 mod common;
 use common::*;
-use shlight_export::{export, import, ExportOptions, Target, MAX_SHADER_LMAX};
+use shlight_export::shader::{read_snippet, Storage};
+use shlight_export::{export, ExportOptions, Target, MAX_SHADER_LMAX};
 use shlight_sh::ShCoeffs;
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -165,10 +166,11 @@ impl Interp {
             }
             k += 1;
         }
-        let coeffs = import(target, text).expect("snippet parses");
-        let a3 = (0..coeffs.num_coeffs()).map(|i| [coeffs.get(i, 0), coeffs.get(i, 1), coeffs.get(i, 2)]).collect();
+        // The array's values: its initializer, or for a uniform the values the application uploads
+        // (listed in the snippet's comment).
+        let snip = read_snippet(target, text).expect("snippet parses");
         let mut globals = HashMap::new();
-        globals.insert("SHLIGHT_COEFFS".to_string(), V::A3(a3));
+        globals.insert(snip.array, V::A3(snip.values));
         Interp { funcs, globals }
     }
 
@@ -180,7 +182,7 @@ impl Interp {
             env.insert(p.clone(), a);
         }
         for line in &f.body {
-            let stmt = line.trim_end_matches(';').trim();
+            let stmt = line.split("//").next().unwrap().trim().trim_end_matches(';').trim();
             if stmt.is_empty() {
                 continue;
             }
@@ -275,8 +277,12 @@ impl Interp {
                         t => panic!("bad member {t:?}"),
                     };
                     p.p += 2;
-                    let k = ["x", "y", "z"].iter().position(|c| *c == comp).expect("x, y or z");
-                    v = V::S(v.v3()[k]);
+                    if comp == "xyz" {
+                        v = V::V3(v.v3());
+                    } else {
+                        let k = ["x", "y", "z"].iter().position(|c| *c == comp).expect("x, y or z");
+                        v = V::S(v.v3()[k]);
+                    }
                 }
                 Some(Tok::Sym('[')) => {
                     p.p += 1;
@@ -355,31 +361,88 @@ impl Interp {
 
 const SHADERS: [Target; 3] = [Target::Glsl, Target::Hlsl, Target::Wgsl];
 
+/// Every variant: constant or uniform storage, raw or pre-scaled, default or own prefix.
+fn variants() -> Vec<ExportOptions> {
+    let mut out = Vec::new();
+    for storage in [Storage::Constant, Storage::Uniform] {
+        for prescaled in [false, true] {
+            for name in [None, Some("probe_2")] {
+                out.push(ExportOptions { storage, prescaled, name: name.map(String::from), ..Default::default() });
+            }
+        }
+    }
+    out
+}
+
 #[test]
 fn interpreted_snippets_evaluate_radiance_irradiance_and_diffuse() {
     for lmax in 0..=MAX_SHADER_LMAX {
         let c = random_rgb(lmax, 100 + lmax as u64);
         for t in SHADERS {
-            let text = export(t, &radiance_file(c.clone()), &ExportOptions::default()).unwrap().text;
-            let it = Interp::new(t, &text);
-            let mut want = [0.0; 3];
-            for (k, d) in random_dirs(40, lmax as u64).into_iter().enumerate() {
-                // Unnormalized input: the snippet normalizes.
-                let s = 0.5 + k as f64 * 0.1;
-                let arg = V::V3([d[0] * s, d[1] * s, d[2] * s]);
-                c.eval(d, &mut want);
-                let got = it.call("shlight_radiance", vec![arg.clone()]).0.unwrap().v3();
-                assert!(max_rel(&got, &want, 1.0) < 1e-12, "{t} lmax {lmax} radiance {got:?} vs {want:?}");
-                let e = brute_irradiance(&c, d);
-                let got = it.call("shlight_irradiance", vec![arg.clone()]).0.unwrap().v3();
-                assert!(max_rel(&got, &e, 1.0) < 1e-11, "{t} lmax {lmax} irradiance {got:?} vs {e:?}");
-                let albedo = [0.2, 0.5, 0.9];
-                let got = it.call("shlight_diffuse", vec![arg, V::V3(albedo)]).0.unwrap().v3();
-                let diff: Vec<f64> = (0..3).map(|k| albedo[k] * e[k] / PI).collect();
-                assert!(max_rel(&got, &diff, 1.0) < 1e-11, "{t} lmax {lmax} diffuse");
+            for o in variants() {
+                let p = o.name.clone().unwrap_or("shlight".into());
+                let text = export(t, &radiance_file(c.clone()), &o).unwrap().text;
+                let it = Interp::new(t, &text);
+                let what = format!("{t} lmax {lmax} {:?} prescaled {} name {p}", o.storage, o.prescaled);
+                let mut want = [0.0; 3];
+                for (k, d) in random_dirs(40, lmax as u64).into_iter().enumerate() {
+                    // Unnormalized input: the snippet normalizes.
+                    let s = 0.5 + k as f64 * 0.1;
+                    let arg = V::V3([d[0] * s, d[1] * s, d[2] * s]);
+                    if o.prescaled {
+                        assert!(!it.funcs.contains_key(&format!("{p}_radiance")), "{what}: a pre-scaled snippet has no radiance");
+                    } else {
+                        c.eval(d, &mut want);
+                        let got = it.call(&format!("{p}_radiance"), vec![arg.clone()]).0.unwrap().v3();
+                        assert!(max_rel(&got, &want, 1.0) < 1e-12, "{what} radiance {got:?} vs {want:?}");
+                    }
+                    // The brute-force irradiance integrates the whole radiance, band 3 included.
+                    let e = brute_irradiance(&c, d);
+                    let got = it.call(&format!("{p}_irradiance"), vec![arg.clone()]).0.unwrap().v3();
+                    assert!(max_rel(&got, &e, 1.0) < 1e-11, "{what} irradiance {got:?} vs {e:?}");
+                    let albedo = [0.2, 0.5, 0.9];
+                    let got = it.call(&format!("{p}_diffuse"), vec![arg, V::V3(albedo)]).0.unwrap().v3();
+                    let diff: Vec<f64> = (0..3).map(|k| albedo[k] * e[k] / PI).collect();
+                    assert!(max_rel(&got, &diff, 1.0) < 1e-11, "{what} diffuse");
+                }
             }
         }
     }
+}
+
+#[test]
+fn prescaled_lmax2_is_the_polynomial_form_of_unity_and_cmgen() {
+    // s_i = Â_l/π · K_i · L_i with Sloan's K (conventions.md): 1/(2√π), 1/√(3π), √15/(8√π),
+    // √5/(16√π), √15/(16√π) (the Unity factors without the frame flip), on p = 1, y, z, x, xy,
+    // yz, 3z²−1, xz, x²−y².
+    let c = random_rgb(2, 5);
+    let text = export(Target::Glsl, &radiance_file(c.clone()), &ExportOptions { prescaled: true, ..Default::default() }).unwrap().text;
+    let s = read_snippet(Target::Glsl, &text).unwrap();
+    assert!(s.prescaled && s.array == "SHLIGHT_PRESCALED_COEFFS");
+    let sq = f64::sqrt;
+    let k = [1.0 / (2.0 * sq(PI)), 1.0 / sq(3.0 * PI), sq(15.0) / (8.0 * sq(PI)), sq(5.0) / (16.0 * sq(PI)), sq(15.0) / (16.0 * sq(PI))];
+    let f = [k[0], k[1], k[1], k[1], k[2], k[2], k[3], k[2], k[4]];
+    for i in 0..9 {
+        for ch in 0..3 {
+            assert!((s.values[i][ch] - f[i] * c.get(i, ch)).abs() < 1e-15, "i {i}");
+        }
+    }
+    for want in ["b[6] = (-1.0e0 + z2 * 3.0e0);", "b[4] = 5.0e-1 * s2;", "b[8] = 1.0e0 * c2;", "b[7] = 1.0e0 * z * c1;"] {
+        assert!(text.contains(want), "missing {want}:\n{text}");
+    }
+}
+
+#[test]
+fn bad_prefixes_are_refused() {
+    let f = radiance_file(random_rgb(1, 3));
+    for bad in ["", "1sky", "sky light", "sky__a", "sky_", "gl_sky", "GL_Sky", "probe\"x\"", "_sky", "s\u{e9}"] {
+        let e = export(Target::Wgsl, &f, &ExportOptions { name: Some(bad.into()), ..Default::default() }).unwrap_err();
+        assert!(e.to_string().contains("cannot prefix shader identifiers"), "{bad:?}: {e}");
+    }
+    // The same names are fine for the JSON targets (a display name there).
+    assert!(export(Target::ThreeJs, &f, &ExportOptions { name: Some("sky light".into()), ..Default::default() }).is_ok());
+    let t = export(Target::Hlsl, &f, &ExportOptions { name: Some("Studio_2".into()), ..Default::default() }).unwrap().text;
+    assert!(t.contains("float3 Studio_2_irradiance(float3 n)") && t.contains("STUDIO_2_COEFFS"));
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -395,16 +458,33 @@ fn scratch(tag: &str) -> PathBuf {
     d
 }
 
-/// Wrap a snippet in a fragment shader that calls all three functions.
-fn wrap(t: Target, snippet: &str, es: bool) -> String {
+/// The expression a fragment shader returns for one snippet of prefix `p`: every function it has.
+fn uses(t: Target, p: &str, prescaled: bool) -> String {
+    let (v3, half) = match t {
+        Target::Glsl => ("vec3", "vec3(0.5)"),
+        Target::Hlsl => ("float3", "float3(0.5, 0.5, 0.5)"),
+        _ => ("vec3<f32>", "vec3<f32>(0.5)"),
+    };
+    let _ = v3;
+    let radiance = if prescaled { String::new() } else { format!("{p}_radiance(dir) + ") };
+    format!("{radiance}{p}_irradiance(dir) + {p}_diffuse(dir, {half})")
+}
+
+/// A fragment shader around `snippets` (source text) that returns the sum of `body` terms.
+fn fragment(t: Target, snippets: &str, body: &str, es: bool) -> String {
     match t {
         Target::Glsl => {
             let head = if es { "#version 300 es\nprecision highp float;\n" } else { "#version 330 core\n" };
-            format!("{head}{snippet}\nin vec3 vDir;\nout vec4 color;\nvoid main() {{\n    color = vec4(shlight_radiance(vDir) + shlight_irradiance(vDir) + shlight_diffuse(vDir, vec3(0.5)), 1.0);\n}}\n")
+            format!("{head}{snippets}\nin vec3 dir;\nout vec4 color;\nvoid main() {{\n    color = vec4({body}, 1.0);\n}}\n")
         }
-        Target::Hlsl => format!("{snippet}\nfloat4 main(float3 dir : TEXCOORD0) : SV_Target {{\n    return float4(shlight_radiance(dir) + shlight_irradiance(dir) + shlight_diffuse(dir, float3(0.5, 0.5, 0.5)), 1.0);\n}}\n"),
-        _ => format!("{snippet}\n@fragment\nfn main(@location(0) dir: vec3<f32>) -> @location(0) vec4<f32> {{\n    return vec4<f32>(shlight_radiance(dir) + shlight_irradiance(dir) + shlight_diffuse(dir, vec3<f32>(0.5)), 1.0);\n}}\n"),
+        Target::Hlsl => format!("{snippets}\nfloat4 main(float3 dir : TEXCOORD0) : SV_Target {{\n    return float4({body}, 1.0);\n}}\n"),
+        _ => format!("{snippets}\n@fragment\nfn main(@location(0) dir: vec3<f32>) -> @location(0) vec4<f32> {{\n    return vec4<f32>({body}, 1.0);\n}}\n"),
     }
+}
+
+/// Wrap a default-named raw snippet in a fragment shader that calls all three functions.
+fn wrap(t: Target, snippet: &str, es: bool) -> String {
+    fragment(t, snippet, &uses(t, "shlight", false), es)
 }
 
 /// Run the validator on `source`; Ok(()) when it accepts, Err(log) when it rejects.
@@ -449,16 +529,38 @@ fn check_compiles(t: Target, tool_name: &str) {
     let good = export(t, &radiance_file(c), &ExportOptions::default()).unwrap().text;
     let broken = good.replacen("b[3] = ", "b[3] = undefined_symbol + ", 1);
     assert!(validate(t, &wrap(t, &broken, false), &dir, "broken").is_err(), "{tool_name} accepted a broken {t} snippet");
+    let es_variants: &[bool] = if t == Target::Glsl { &[false, true] } else { &[false] };
     for lmax in 0..=MAX_SHADER_LMAX {
         let c: ShCoeffs = random_rgb(lmax, 7 + lmax as u64);
-        let snippet = export(t, &radiance_file(c), &ExportOptions { name: Some("probe \"x\"\nnext".into()), ..Default::default() }).unwrap().text;
-        let variants: &[bool] = if t == Target::Glsl { &[false, true] } else { &[false] };
-        for &es in variants {
-            let src = wrap(t, &snippet, es);
-            if let Err(log) = validate(t, &src, &dir, &format!("l{lmax}{}", if es { "es" } else { "" })) {
-                panic!("{tool_name} rejected the {t} snippet (lmax {lmax}, es {es}):\n{log}\n{src}");
+        for (k, o) in variants().into_iter().enumerate() {
+            let p = o.name.clone().unwrap_or("shlight".into());
+            let snippet = export(t, &radiance_file(c.clone()), &ExportOptions { lmax: Some(lmax), ..o.clone() }).unwrap().text;
+            for &es in es_variants {
+                let src = fragment(t, &snippet, &uses(t, &p, o.prescaled), es);
+                if let Err(log) = validate(t, &src, &dir, &format!("l{lmax}v{k}{}", if es { "es" } else { "" })) {
+                    panic!("{tool_name} rejected the {t} snippet (lmax {lmax}, {o:?}, es {es}):\n{log}\n{src}");
+                }
             }
         }
+    }
+    // Two probes in one shader: snippets with different names, concatenated (and, for WGSL
+    // uniforms, different bindings), one constant raw, one uniform pre-scaled; then the reverse.
+    for (a, b) in [(Storage::Constant, Storage::Uniform), (Storage::Uniform, Storage::Constant)] {
+        let sky = ExportOptions { name: Some("sky".into()), storage: a, ..Default::default() };
+        let studio = ExportOptions { name: Some("studio".into()), storage: b, prescaled: true, wgsl_binding: Some((0, 1)), ..Default::default() };
+        let s1 = export(t, &radiance_file(random_rgb(3, 11)), &sky).unwrap().text;
+        let s2 = export(t, &radiance_file(random_rgb(2, 12)), &studio).unwrap().text;
+        let body = format!("{} + {}", uses(t, "sky", false), uses(t, "studio", true));
+        for &es in es_variants {
+            let src = fragment(t, &format!("{s1}\n{s2}"), &body, es);
+            if let Err(log) = validate(t, &src, &dir, &format!("two{es}")) {
+                panic!("{tool_name} rejected two {t} snippets in one shader:\n{log}\n{src}");
+            }
+        }
+        // The same prefix twice is a redefinition, which the compiler must refuse (so the test
+        // above would catch a prefix that failed to reach some identifier).
+        let twice = fragment(t, &format!("{s1}\n{s1}"), &uses(t, "sky", false), false);
+        assert!(validate(t, &twice, &dir, "twice").is_err(), "{tool_name} accepted one {t} snippet twice");
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

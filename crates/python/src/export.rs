@@ -66,7 +66,7 @@ fn save_coeffs(path: PathBuf, coeffs: &Bound<'_, PyAny>, quantity: &str, source:
 fn export(coeffs: &Bound<'_, PyAny>, target: &str, quantity: &str, lmax: Option<usize>, name: Option<String>, source: Option<String>) -> PyResult<(String, Vec<String>)> {
     let t = Target::from_name(target).ok_or_else(|| PyValueError::new_err(format!("unknown export target '{target}' (expected threejs, gltf, unity, glsl, hlsl or wgsl)")))?;
     let file = file_of(coeffs, quantity, source, None)?;
-    let out = run_here(|| Ok(shlight_export::export(t, &file, &ExportOptions { lmax, name }).map_err(value_error)?))?;
+    let out = run_here(|| Ok(shlight_export::export(t, &file, &ExportOptions { lmax, name, ..Default::default() }).map_err(value_error)?))?;
     Ok((out.text, out.notes))
 }
 

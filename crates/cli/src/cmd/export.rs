@@ -65,7 +65,7 @@ pub fn run(a: Args) -> Result<()> {
         eprintln!("shlight: note: --lmax applies to shader targets only; {target} always holds lmax 2 (9 coefficients)");
     }
     let file = read_coeffs(&a.input)?;
-    let opts = ExportOptions { lmax: a.lmax, name: a.name };
+    let opts = ExportOptions { lmax: a.lmax, name: a.name, ..Default::default() };
     let out = export(target, &file, &opts).map_err(|e| anyhow!("{}: {e}", a.input.display()))?;
     for n in &out.notes {
         eprintln!("shlight: note: {}: {n}", a.input.display());
