@@ -893,12 +893,14 @@ impl DirectionModel {
     /// The smallest grid whose interpolation fits what the truncation leaves of ε in both
     /// measures at `(p_l, p_b)` (the interpolation estimate scales as `1/n²`); at least what
     /// `share_floor` of ε would need.
-    fn grid_for(&self, p_l: usize, p_b: usize, epsilon: f64, share_floor: f64) -> usize {
+    /// With `peak` false only the mean measure sets the grid (the fallback of a map that misses
+    /// anyway: a finer grid does not mend a truncation the model cannot fully see).
+    fn grid_for(&self, p_l: usize, p_b: usize, epsilon: f64, share_floor: f64, peak: bool) -> usize {
         let e = self.estimate(p_l, p_b, 1);
         let t = self.estimate(p_l, p_b, 1 << 20);
         let left_m = (epsilon - t.mean_parts[0]).max(share_floor * epsilon);
         let left_x = (PEAK_FRACTION * epsilon - t.max_parts[0]).max(share_floor * PEAK_FRACTION * epsilon);
-        let need = (e.mean_parts[1] / left_m).max(e.max_parts[1] / left_x).sqrt().ceil();
+        let need = (e.mean_parts[1] / left_m).max(if peak { e.max_parts[1] / left_x } else { 0.0 }).sqrt().ceil();
         need.min(4096.0) as usize
     }
 }
@@ -1040,7 +1042,7 @@ pub fn choose_orders(
         // The per-direction model sees both truncations (lighting and view) at every pair: for
         // every P_B and split of ε between truncation and interpolation, the smallest P_L and
         // grid that meet both targets; the smallest map of those (then the lowest P_L).
-        let grid = |l: usize, p: usize, floor: f64| -> usize { size.unwrap_or_else(|| model.grid_for(l, p, epsilon, floor).max(energy_grid(l, p)).min(largest_n(p)).max(2)) };
+        let grid = |l: usize, p: usize, floor: f64, peak: bool| -> usize { size.unwrap_or_else(|| model.grid_for(l, p, epsilon, floor, peak).max(energy_grid(l, p)).min(largest_n(p)).max(2)) };
         let mut best: Option<(u64, usize, usize, usize)> = None;
         // When nothing meets ε: (worst ratio of estimate to target, bytes, l, p, n) of every
         // candidate within the budget.
@@ -1055,7 +1057,7 @@ pub fn choose_orders(
                         (l.max(lr.unwrap_or(0)).min(l_cap), reach)
                     }
                 };
-                let n = grid(l, p, 1.0 - share);
+                let n = grid(l, p, 1.0 - share, true);
                 let d = model.estimate(l, p, n);
                 let rms = estimate_error(&probe, l, p, n, spectrum).total();
                 let bytes = map_bytes(p, n);
@@ -1063,9 +1065,12 @@ pub fn choose_orders(
                     if best.map_or(true, |b| bytes < b.0 || (bytes == b.0 && l < b.1)) {
                         best = Some((bytes, l, p, n));
                     }
-                } else if bytes <= max_bytes {
+                } else if best.is_none() {
+                    let n = grid(l, p, 1.0 - share, false);
+                    let d = model.estimate(l, p, n);
+                    let rms = estimate_error(&probe, l, p, n, spectrum).total();
                     let r = (d.mean_relative / epsilon).max(d.max_over_peak / (PEAK_FRACTION * epsilon)).max(rms / rms_epsilon);
-                    misses.push((r, bytes, l, p, n));
+                    misses.push((r, map_bytes(p, n), l, p, n));
                 }
             }
         }
@@ -1088,7 +1093,7 @@ pub fn choose_orders(
         // the grid (shares 0.5 and 0.3 of ε), the energy criterion at 2ε/3 for P_B.
         let l_dir = lmax.unwrap_or_else(|| model.smallest_lmax(0, epsilon, DIRECTION_TRUNCATION_SHARE).0);
         let l_cap = l_cap.max(l_dir);
-        let grid_for = |l: usize, p: usize| -> usize { energy_grid(l, p).max(model.grid_for(l, p, epsilon, DIRECTION_INTERPOLATION_SHARE)).min(largest_n(p)) };
+        let grid_for = |l: usize, p: usize| -> usize { energy_grid(l, p).max(model.grid_for(l, p, epsilon, DIRECTION_INTERPOLATION_SHARE, true)).min(largest_n(p)) };
         let smallest_l = |p: usize| -> Option<usize> { energy_l(p).map(|l| l.max(l_dir).min(l_cap)) };
         let (l, p) = match (lmax, view_lmax) {
             (Some(l), Some(p)) => (l, p),
