@@ -182,3 +182,27 @@ fn bad_texels_are_still_refused_naming_the_file() {
     assert_eq!(load_input(Some(&p), None, Some(Layout::Angular), false).unwrap().1, SanitizeReport::default());
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn rgbe_decoded_in_parallel_equals_the_image_crate_on_the_real_probes() {
+    // The `image` crate decodes `m · 2^(e−136)` (RgbeDecoding::Truncated): the same floats, bit
+    // for bit; shlight's default adds half a mantissa step, `(m + ½) · 2^(e−136)`.
+    use shlight_maps::io::hdr::{decode_with, RgbeDecoding};
+    for name in ["grace_probe.hdr", "probulator_grace_latlong.hdr", "rnl_cross.hdr"] {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes").join(name);
+        let bytes = std::fs::read(&p).unwrap();
+        let dec = image::codecs::hdr::HdrDecoder::new(std::io::Cursor::new(&bytes)).unwrap();
+        let theirs = image::DynamicImage::from_decoder(dec).unwrap().into_rgb32f();
+        let truncated = decode_with(&bytes, &p, RgbeDecoding::Truncated).unwrap();
+        assert_eq!((truncated.width() as u32, truncated.height() as u32), theirs.dimensions());
+        assert!(truncated.data() == theirs.as_raw().as_slice(), "{name}");
+        // Midpoint (what read_image gives): every non-black channel lies above its truncated
+        // value (by half a mantissa step), black stays black.
+        let mid = decode_with(&bytes, &p, RgbeDecoding::Midpoint).unwrap();
+        let read = io::read_image_checked(&p).unwrap();
+        assert!(read.all_valid && read.image == mid, "{name}");
+        for (m, t) in mid.data().iter().zip(truncated.data()) {
+            assert!(*m > *t || (*m == 0.0 && *t == 0.0), "{name}: {m} vs {t}");
+        }
+    }
+}

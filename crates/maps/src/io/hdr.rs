@@ -96,47 +96,76 @@ pub fn decode_with(bytes: &[u8], file: &Path, decoding: RgbeDecoding) -> Result<
              (truncated or corrupt: {n1} scanlines of {n2} pixels take at least {need})"
         )));
     }
-    let mut img = Image::new(width, height).map_err(|e| e.with_file(file))?;
-    // Scanline `a` (0..n1), pixel `b` (0..n2) → (x, y).
-    let place = |a: usize, b: usize| -> (usize, usize) {
-        let ia = if (a1 == 'Y' && !plus1) || (a1 == 'X' && plus1) { a } else { n1 - 1 - a };
-        let ib = if (a2 == 'Y' && !plus2) || (a2 == 'X' && plus2) { b } else { n2 - 1 - b };
-        if a1 == 'Y' {
-            (ib, ia)
-        } else {
-            (ia, ib)
-        }
-    };
-    let mut data = &bytes[pos..];
-    let mut line = vec![[0u8; 4]; n2];
+    // Pass 1: find where every scanline starts and ends, checking each as the decoder would
+    // (the same errors, in file order) but writing nothing; the runs' counts are read, not
+    // their pixels.
+    let data = &bytes[pos..];
+    let mut offsets = Vec::with_capacity(n1 + 1);
+    let mut rest = data;
+    offsets.push(0);
     for a in 0..n1 {
-        read_scanline(&mut data, &mut line).map_err(|m| err(format!("truncated or corrupt: scanline {} of {n1}: {m}", a + 1)))?;
-        for (b, px) in line.iter().enumerate() {
-            let (x, y) = place(a, b);
-            img.set(x, y, rgbe_to_float(*px, decoding));
+        walk_scanline::<false>(&mut rest, n2, &mut []).map_err(|m| err(format!("truncated or corrupt: scanline {} of {n1}: {m}", a + 1)))?;
+        offsets.push(data.len() - rest.len());
+    }
+    let mut img = Image::new(width, height).map_err(|e| e.with_file(file))?;
+    super::pfm::advise_huge_pages(img.data_mut());
+    let pow2 = pow2_table();
+    let half = if decoding == RgbeDecoding::Midpoint { 0.5 } else { 0.0 };
+    // Pass 2: decode the scanlines (valid, so decoding them cannot fail).
+    let decode_line = |a: usize, line: &mut Vec<[u8; 4]>| {
+        line.resize(n2, [0; 4]);
+        let mut src = &data[offsets[a]..offsets[a + 1]];
+        walk_scanline::<true>(&mut src, n2, line).expect("checked in pass 1");
+    };
+    if a1 == 'Y' {
+        // Scanlines are image rows (the usual `-Y H +X W`): rows in parallel.
+        use rayon::prelude::*;
+        img.data_mut().par_chunks_mut(3 * width).enumerate().for_each_init(Vec::new, |line, (y, row)| {
+            let a = if !plus1 { y } else { n1 - 1 - y };
+            decode_line(a, line);
+            for (b, px) in line.iter().enumerate() {
+                let x = if plus2 { b } else { n2 - 1 - b };
+                row[3 * x..3 * x + 3].copy_from_slice(&rgbe_to_float_with(*px, &pow2, half));
+            }
+        });
+    } else {
+        // Scanlines are columns: one at a time.
+        let mut line = Vec::new();
+        for a in 0..n1 {
+            decode_line(a, &mut line);
+            let x = if plus1 { a } else { n1 - 1 - a };
+            for (b, px) in line.iter().enumerate() {
+                let y = if !plus2 { b } else { n2 - 1 - b };
+                img.set(x, y, rgbe_to_float_with(*px, &pow2, half));
+            }
         }
     }
     Ok(img)
 }
 
-#[inline]
+/// RGBE to floats as `decoding` says.
+#[cfg(test)]
 fn rgbe_to_float(p: [u8; 4], decoding: RgbeDecoding) -> [f32; 3] {
+    rgbe_to_float_with(p, &pow2_table(), if decoding == RgbeDecoding::Midpoint { 0.5 } else { 0.0 })
+}
+
+/// RGBE to floats: `(m + half) · 2^(e−136)`, black for `e = 0`. Exact in f32: m + 0.5 has 9
+/// significant bits and `pow2[e]` is a power of two in range.
+#[inline]
+fn rgbe_to_float_with(p: [u8; 4], pow2: &[f32; 256], half: f32) -> [f32; 3] {
     if p[3] == 0 {
         return [0.0; 3];
     }
-    // Exact in f32: m + 0.5 has 9 significant bits, 2^(e−136) is a power of two in range.
-    let f = f32_pow2(p[3] as i32 - 136);
-    let half = if decoding == RgbeDecoding::Midpoint { 0.5 } else { 0.0 };
+    let f = pow2[p[3] as usize];
     [(p[0] as f32 + half) * f, (p[1] as f32 + half) * f, (p[2] as f32 + half) * f]
 }
 
-/// `2^e` for `e` in −136..=119 (the RGBE range), exact.
-#[inline]
-fn f32_pow2(e: i32) -> f32 {
-    (2.0f64).powi(e) as f32
+/// `2^(e−136)` for every exponent byte `e` (entry 0 unused: black), exact.
+fn pow2_table() -> [f32; 256] {
+    std::array::from_fn(|e| (2.0f64).powi(e as i32 - 136) as f32)
 }
 
-/// The fewest bytes a scanline of `width` pixels can take in any encoding [`read_scanline`]
+/// The fewest bytes a scanline of `width` pixels can take in any encoding [`walk_scanline`]
 /// accepts: new-style RLE (for `8 <= width < 32768`) is a 4-byte header and, per channel, runs of
 /// at most 127 equal bytes at 2 bytes each; flat pixels are 4 bytes each, but old-style
 /// `(1,1,1,n)` repeats after one literal pixel cover `n << 8k` more with the `k`-th repeat in a
@@ -165,8 +194,9 @@ fn take<'a>(data: &mut &'a [u8], n: usize) -> Result<&'a [u8], String> {
     Ok(a)
 }
 
-fn read_scanline(data: &mut &[u8], line: &mut [[u8; 4]]) -> Result<(), String> {
-    let w = line.len();
+/// Read one scanline of `w` pixels from the front of `data` (advancing it) into `line`, or with
+/// `WRITE` false only check and skip it (`line` unused, may be empty).
+fn walk_scanline<const WRITE: bool>(data: &mut &[u8], w: usize, line: &mut [[u8; 4]]) -> Result<(), String> {
     if (8..0x8000).contains(&w) && data.len() >= 4 && data[0] == 2 && data[1] == 2 && data[2] & 0x80 == 0 {
         let len = ((data[2] as usize) << 8) | data[3] as usize;
         if len != w {
@@ -183,8 +213,10 @@ fn read_scanline(data: &mut &[u8], line: &mut [[u8; 4]]) -> Result<(), String> {
                     if x + n > w {
                         return Err("a run overruns the scanline".into());
                     }
-                    for px in &mut line[x..x + n] {
-                        px[ch] = v;
+                    if WRITE {
+                        for px in &mut line[x..x + n] {
+                            px[ch] = v;
+                        }
                     }
                     x += n;
                 } else {
@@ -192,8 +224,10 @@ fn read_scanline(data: &mut &[u8], line: &mut [[u8; 4]]) -> Result<(), String> {
                         return Err("a bad literal count".into());
                     }
                     let src = take(data, c)?;
-                    for (px, v) in line[x..x + c].iter_mut().zip(src) {
-                        px[ch] = *v;
+                    if WRITE {
+                        for (px, v) in line[x..x + c].iter_mut().zip(src) {
+                            px[ch] = *v;
+                        }
                     }
                     x += c;
                 }
@@ -218,14 +252,18 @@ fn read_scanline(data: &mut &[u8], line: &mut [[u8; 4]]) -> Result<(), String> {
                 return Err("an old-style repeat overruns the scanline".into());
             }
             let n = n as usize;
-            let prev = line[x - 1];
-            for px in &mut line[x..x + n] {
-                *px = prev;
+            if WRITE {
+                let prev = line[x - 1];
+                for px in &mut line[x..x + n] {
+                    *px = prev;
+                }
             }
             x += n;
             shift += 8;
         } else {
-            line[x] = p;
+            if WRITE {
+                line[x] = p;
+            }
             x += 1;
             shift = 0;
         }
