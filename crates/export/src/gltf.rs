@@ -13,7 +13,7 @@
 //!
 //! in glTF's frame (right-handed, +y up, the frame of the extension's cube faces), which is ours:
 //! no axis change. `rotation` is written as the identity and `intensity` as 1.
-use crate::convention::{ahat, condon_shortley_sign};
+use crate::convention::{ahat, condon_shortley_sign, reflect_x_sign};
 use crate::json::{self, num, obj, to_pretty, val, J};
 use crate::ExportError;
 use serde_json::{json, Value};
@@ -117,4 +117,90 @@ fn find_light(v: &Value) -> Result<&serde_json::Map<String, Value>, ExportError>
         .get(index)
         .and_then(Value::as_object)
         .ok_or_else(|| ExportError::Parse(format!("\"{EXTENSION}\".\"lights\" has no light {index}")))
+}
+
+/// A complete `EXT_lights_image_based` document: the `.gltf` text and its RGBD PNG images
+/// (file name, bytes), named relative to the document.
+#[derive(Clone, Debug)]
+pub struct IblDocument {
+    pub gltf: String,
+    pub images: Vec<(String, Vec<u8>)>,
+}
+
+/// Which of our faces (OpenGL orientation, our frame) fills each of the extension's face slots
+/// `+X −X +Y −Y +Z −Z` once the map is mirrored in x ([`ibl_document`]): ±X exchange, the others
+/// stay, and every face is stored mirrored left–right.
+pub const MIRRORED_FACE_SOURCE: [usize; 6] = [1, 0, 2, 3, 4, 5];
+
+/// The `irradianceCoefficients` rows Babylon.js lights a glTF mesh with exactly as shlight does:
+/// `row_i = π · (−1)^|m| · s_i · L_i` (`s_i` the x reflection [`reflect_x_sign`]; radiance `L_i` in our basis and
+/// frame, lmax 2, RGB).
+///
+/// Why: Babylon's loader divides the rows by π (`convertIrradianceToLambertianRadiance`) and then
+/// treats them as **radiance** SH in its Condon–Shortley basis (`SphericalPolynomial.FromHarmonics`
+/// multiplies band l by `Â_l` and divides by π), so a row is `π L` in that basis, not `Â_l L`.
+/// Its default scene is left-handed and the loader hangs the glTF nodes under a `__root__` turned
+/// 180° about y and scaled by (1, 1, −1): a glTF normal (x, y, z) becomes (−x, y, z) in the world
+/// where the environment is evaluated, a reflection no `rotation` quaternion can undo. Writing
+/// the lighting mirrored in x cancels it.
+pub fn babylon_irradiance_rows(rgb: &ShCoeffs) -> Vec<Vec<f64>> {
+    assert!(rgb.lmax() >= 2 && rgb.channels() == 3, "prepared by the caller");
+    (0..9)
+        .map(|i| {
+            let f = std::f64::consts::PI * condon_shortley_sign(i) * reflect_x_sign(i);
+            rgb.coeff(i).iter().map(|v| num(f * v)).collect()
+        })
+        .collect()
+}
+
+/// The whole glTF document of an image-based light: `chain`'s mips as RGBD PNG faces in the
+/// frame Babylon.js's default (left-handed) scene needs, the irradiance rows of
+/// [`babylon_irradiance_rows`], `rotation` identity, `intensity` 1, `specularImageSize` the size
+/// of mip 0, one scene referencing the light. Images are named `{stem}_m{k}_{px…nz}.png`.
+pub fn ibl_document(chain: &crate::ibl::Chain, name: &str, stem: &str) -> Result<IblDocument, ExportError> {
+    let rgb = chain.radiance_sh.with_lmax(2).map_err(|e| ExportError::Value(e.to_string()))?;
+    if rgb.channels() != 3 {
+        return Err(ExportError::Channels { got: rgb.channels() });
+    }
+    let mut images = Vec::new();
+    let mut image_json = Vec::new();
+    let mut specular: Vec<Vec<usize>> = Vec::new();
+    for (k, level) in chain.levels.iter().enumerate() {
+        let mut slots = Vec::new();
+        for (slot, src) in MIRRORED_FACE_SOURCE.iter().enumerate() {
+            let file = crate::ibl::output::face_name(stem, k, slot, "png");
+            images.push((file.clone(), crate::rgbd::encode_png(&level.faces[*src], true)?));
+            slots.push(image_json.len());
+            image_json.push(obj(vec![("uri", val(file)), ("mimeType", val("image/png"))]));
+        }
+        specular.push(slots);
+    }
+    let light = obj(vec![
+        ("name", val(name)),
+        ("intensity", val(1.0)),
+        ("rotation", val(json!([0.0, 0.0, 0.0, 1.0]))),
+        ("irradianceCoefficients", val(babylon_irradiance_rows(&rgb))),
+        ("specularImageSize", val(chain.levels[0].size())),
+        ("specularImages", val(specular)),
+        (
+            "extras",
+            obj(vec![(
+                "shlight",
+                obj(vec![
+                    ("irradianceCoefficients", val("pi * L_lm, radiance SH in the Condon-Shortley basis (Babylon.js order l00, l1-1, l10, l11, l2-2, l2-1, l20, l21, l22), lighting mirrored in x")),
+                    ("frame", val("the glTF frame mirrored in x (x -> -x), as Babylon.js's default left-handed scene sees glTF content; specular faces: +X/-X exchanged and each face mirrored left-right")),
+                    ("specular", val("GGX split-sum prefiltered radiance, mip k at roughness k/(mips-1), alpha = roughness^2, RGBD PNG")),
+                ]),
+            )]),
+        ),
+    ]);
+    let doc = obj(vec![
+        ("asset", obj(vec![("version", val("2.0")), ("generator", val(format!("shlight {}", env!("CARGO_PKG_VERSION"))))])),
+        ("extensionsUsed", val(json!([EXTENSION]))),
+        ("extensions", obj(vec![(EXTENSION, obj(vec![("lights", J::Arr(vec![light]))]))])),
+        ("scene", val(0)),
+        ("scenes", J::Arr(vec![obj(vec![("name", val(name)), ("extensions", obj(vec![(EXTENSION, obj(vec![("light", val(0))]))]))])])),
+        ("images", J::Arr(image_json)),
+    ]);
+    Ok(IblDocument { gltf: to_pretty(&doc), images })
 }

@@ -1,0 +1,383 @@
+//! Prefiltered image-based lighting for split-sum GGX shading: the radiance cube mip chain
+//! (roughness mapped evenly to mips, `α = roughness²`), the DFG table ([`dfg`]) and the
+//! irradiance SH, written as KTX2, PNG/EXR faces or a glTF `EXT_lights_image_based` document
+//! ([`output`]).
+//!
+//! Each mip k of an `L`-level chain of base size N holds `P(R)` ([`ggx`]) at roughness
+//! `r_k = k/(L−1)` on `max(1, N >> k)²` faces in the OpenGL/KTX orientation
+//! ([`shlight_maps::CubeFace::dir`]), evaluated at texel centres. Mip 0 (r = 0) is the map
+//! itself, resampled. The others are built one of two ways, chosen per mip ([`Method`]):
+//!
+//! * **SH** (frequency space, Ramamoorthi & Hanrahan): `P_lm = f_l L_lm`, the radiance projected
+//!   once to [`PrefilterOptions::sh_lmax`], truncated at the smallest band that meets
+//!   [`PrefilterOptions::sh_target`] by the error estimate below, evaluated per texel.
+//! * **Filtered importance sampling** (Křivánek & Colbert 2008): `samples` Hammersley samples of
+//!   the lobe, each looked up in a box-filtered mip pyramid of the source cube at the level whose
+//!   texel solid angle matches the sample's `1/(N pdf)` (`lod = ½ log2(Ω_s/Ω_p) + 1`),
+//!   trilinearly.
+//!
+//! The SH error estimate is the relative RMS of the dropped bands of the prefiltered map,
+//! `sqrt(Σ_{l>L} f_l² e_l / Σ_l f_l² e_l)`, with `e_l` the lighting's band energy (summed over
+//! channels) up to the projection order and extrapolated as `e_P (P/l)²` beyond (a natural-image
+//! spectrum). SH is used where that estimate is within target; sampling otherwise.
+pub mod dfg;
+pub mod ggx;
+pub mod output;
+
+use crate::ExportError;
+use rayon::prelude::*;
+use shlight_maps::convert::resample;
+use shlight_maps::project::{project, ProjectOptions};
+use shlight_maps::{EnvMap, Image, Layout};
+use shlight_sh::ShCoeffs;
+use std::f64::consts::PI;
+
+/// How a mip was (or is to be) computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// The map resampled (mip 0, roughness 0).
+    Source,
+    /// SH convolution with the lobe's zonal factors.
+    Sh,
+    /// Filtered importance sampling.
+    FilteredSampling,
+    /// Plain importance sampling of the full-resolution source (the baseline of the benchmark).
+    PlainSampling,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Source => "source",
+            Method::Sh => "sh",
+            Method::FilteredSampling => "filtered-sampling",
+            Method::PlainSampling => "plain-sampling",
+        }
+    }
+}
+
+/// Which methods the builder may use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Choice {
+    /// SH where its estimated error is within target, filtered sampling elsewhere.
+    Auto,
+    /// Filtered importance sampling for every mip above 0.
+    Sampling,
+    /// Plain importance sampling (no source pyramid) for every mip above 0: the baseline.
+    Plain,
+}
+
+/// Options of [`prefilter`].
+#[derive(Clone, Debug)]
+pub struct PrefilterOptions {
+    /// Face size of mip 0 (a power of two).
+    pub size: usize,
+    /// Number of mips (1..=log2(size)+1); roughness `k/(levels−1)`.
+    pub levels: usize,
+    /// Face size of the source cube the samples look up (a power of two ≥ `size`).
+    pub source_size: usize,
+    /// Importance samples per texel (filtered sampling).
+    pub samples: u32,
+    /// Importance samples per texel for [`Choice::Plain`].
+    pub plain_samples: u32,
+    pub choice: Choice,
+    /// The highest SH band the frequency-space path may use.
+    pub sh_lmax: usize,
+    /// The largest estimated relative RMS error for which a mip is built from SH.
+    pub sh_target: f64,
+}
+
+/// Default importance samples per texel (filtered sampling).
+pub const DEFAULT_SAMPLES: u32 = 128;
+/// Default highest SH band of the frequency-space path.
+pub const DEFAULT_SH_LMAX: usize = 48;
+/// Default SH error target (relative RMS).
+pub const DEFAULT_SH_TARGET: f64 = 0.002;
+
+impl PrefilterOptions {
+    /// A full chain (`log2(size)+1` mips down to 1×1) from a source cube of
+    /// `max(size, natural)` faces, `natural` the face size that matches the input's resolution.
+    pub fn new(size: usize, map: &EnvMap) -> PrefilterOptions {
+        let levels = size.max(1).ilog2() as usize + 1;
+        PrefilterOptions {
+            size,
+            levels,
+            source_size: natural_face_size(map).max(size).next_power_of_two().min(2048),
+            samples: DEFAULT_SAMPLES,
+            plain_samples: 2048,
+            choice: Choice::Auto,
+            sh_lmax: DEFAULT_SH_LMAX,
+            sh_target: DEFAULT_SH_TARGET,
+        }
+    }
+
+    /// Roughness of mip `k`.
+    pub fn roughness(&self, k: usize) -> f64 {
+        if self.levels <= 1 {
+            0.0
+        } else {
+            k as f64 / (self.levels - 1) as f64
+        }
+    }
+}
+
+/// The cube face size whose texels have about the solid angle of the input's texels
+/// (`√(texels/6)`, rounded down to a power of two).
+pub fn natural_face_size(map: &EnvMap) -> usize {
+    let n = ((map.texel_count() as f64 / 6.0).sqrt() as usize).max(1);
+    1 << n.ilog2()
+}
+
+/// One mip of the chain.
+#[derive(Clone, Debug)]
+pub struct Level {
+    pub roughness: f64,
+    pub method: Method,
+    /// The SH band the SH path truncated at.
+    pub sh_lmax: Option<usize>,
+    /// The SH path's estimated relative RMS error at the highest allowed band (what the choice
+    /// was made on; `None` for mip 0).
+    pub sh_estimate: Option<f64>,
+    /// Six faces, `+X −X +Y −Y +Z −Z`, OpenGL/KTX orientation, linear radiance.
+    pub faces: Vec<Image>,
+}
+
+impl Level {
+    pub fn size(&self) -> usize {
+        self.faces[0].width()
+    }
+}
+
+/// The prefiltered chain and the radiance SH it used (lmax = the projection order).
+#[derive(Clone, Debug)]
+pub struct Chain {
+    pub levels: Vec<Level>,
+    pub radiance_sh: ShCoeffs,
+}
+
+fn check(opts: &PrefilterOptions) -> Result<(), ExportError> {
+    let bad = |s: String| Err(ExportError::Value(s));
+    if !opts.size.is_power_of_two() || opts.size > 4096 {
+        return bad(format!("the cube size must be a power of two up to 4096, got {}", opts.size));
+    }
+    let max_levels = opts.size.ilog2() as usize + 1;
+    if opts.levels == 0 || opts.levels > max_levels {
+        return bad(format!("a {0}x{0} chain has 1..={max_levels} mips, asked for {1}", opts.size, opts.levels));
+    }
+    if !opts.source_size.is_power_of_two() || opts.source_size < opts.size || opts.source_size > 4096 {
+        return bad(format!("the source cube size must be a power of two from {} to 4096, got {}", opts.size, opts.source_size));
+    }
+    if opts.samples == 0 || opts.plain_samples == 0 || opts.samples > 1 << 20 || opts.plain_samples > 1 << 20 {
+        return bad("importance samples per texel must be 1..=1048576".into());
+    }
+    if opts.sh_lmax > 200 {
+        return bad(format!("the SH path's band limit is at most 200, got {}", opts.sh_lmax));
+    }
+    Ok(())
+}
+
+/// Build the prefiltered chain of `map` (3 channels, linear radiance, any layout).
+pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportError> {
+    check(opts)?;
+    let err = |e: shlight_maps::MapError| ExportError::Value(e.to_string());
+    let radiance_sh = project(map, &ProjectOptions::new(opts.sh_lmax.max(2))).map_err(err)?;
+    let energy = band_energy(&radiance_sh);
+    let needs_pyramid = opts.levels > 1;
+    let pyramid = if needs_pyramid { Some(Pyramid::new(map, opts.source_size)?) } else { None };
+    let mut levels = Vec::with_capacity(opts.levels);
+    for k in 0..opts.levels {
+        let n = (opts.size >> k).max(1);
+        let roughness = opts.roughness(k);
+        if k == 0 {
+            let faces = resample(map, Layout::Faces, opts.size, opts.size, 4).map_err(err)?.into_images();
+            levels.push(Level { roughness, method: Method::Source, sh_lmax: None, sh_estimate: None, faces });
+            continue;
+        }
+        let alpha = ggx::alpha_of_roughness(roughness);
+        let pyramid = pyramid.as_ref().expect("built for levels > 1");
+        let level = match opts.choice {
+            Choice::Plain => Level {
+                roughness,
+                method: Method::PlainSampling,
+                sh_lmax: None,
+                sh_estimate: None,
+                faces: pyramid.sample(n, alpha, opts.plain_samples, false),
+            },
+            Choice::Sampling => Level {
+                roughness,
+                method: Method::FilteredSampling,
+                sh_lmax: None,
+                sh_estimate: None,
+                faces: pyramid.sample(n, alpha, opts.samples, true),
+            },
+            Choice::Auto => {
+                let factors = ggx::zonal_factors(alpha, 8 * opts.sh_lmax.max(2));
+                let (lmax, estimate) = choose_band(&factors, &energy, opts.sh_lmax, opts.sh_target);
+                if estimate <= opts.sh_target {
+                    Level { roughness, method: Method::Sh, sh_lmax: Some(lmax), sh_estimate: Some(estimate), faces: sh_faces(&radiance_sh, &factors, lmax, n)? }
+                } else {
+                    Level {
+                        roughness,
+                        method: Method::FilteredSampling,
+                        sh_lmax: None,
+                        sh_estimate: Some(estimate),
+                        faces: pyramid.sample(n, alpha, opts.samples, true),
+                    }
+                }
+            }
+        };
+        levels.push(level);
+    }
+    Ok(Chain { levels, radiance_sh })
+}
+
+/// `e_l = Σ_m Σ_channels L_lm²`.
+pub fn band_energy(c: &ShCoeffs) -> Vec<f64> {
+    (0..=c.lmax()).map(|l| c.band_energy(l).iter().sum()).collect()
+}
+
+/// The smallest band `L ≤ lmax` whose estimated relative RMS truncation error is within
+/// `target`, and the estimate at that band (or `lmax` and its estimate when none is).
+/// `factors` run past `lmax`; `energy` holds the bands up to the projection order `P = lmax`,
+/// extrapolated as `e_P (P/l)²` beyond.
+pub fn choose_band(factors: &[f64], energy: &[f64], lmax: usize, target: f64) -> (usize, f64) {
+    let p = energy.len() - 1;
+    let e = |l: usize| if l <= p { energy[l] } else { energy[p] * (p as f64 / l as f64).powi(2) };
+    let terms: Vec<f64> = factors.iter().enumerate().map(|(l, f)| f * f * e(l)).collect();
+    let total: f64 = terms.iter().sum();
+    if total <= 0.0 {
+        return (0, 0.0);
+    }
+    // tail[L] = Σ_{l > L} terms[l].
+    let mut tail = vec![0.0; terms.len()];
+    for l in (0..terms.len() - 1).rev() {
+        tail[l] = tail[l + 1] + terms[l + 1];
+    }
+    let estimate = |l: usize| (tail[l] / total).sqrt();
+    for l in 0..=lmax.min(terms.len() - 1) {
+        if estimate(l) <= target {
+            return (l, estimate(l));
+        }
+    }
+    (lmax, estimate(lmax.min(terms.len() - 1)))
+}
+
+/// Texel-centre directions of the six `n×n` faces (OpenGL orientation), face by face, row-major.
+pub fn face_directions(n: usize) -> Vec<Vec<[f64; 3]>> {
+    let grid = EnvMap::blank(Layout::Faces, n, n).expect("valid size");
+    (0..6).map(|f| (0..n * n).map(|i| grid.texel_dir(f, i % n, i / n)).collect()).collect()
+}
+
+fn sh_faces(radiance: &ShCoeffs, factors: &[f64], lmax: usize, n: usize) -> Result<Vec<Image>, ExportError> {
+    let err = |e: shlight_sh::ShError| ExportError::Value(e.to_string());
+    let mut c = radiance.with_lmax(lmax).map_err(err)?;
+    c.scale_bands(&factors[..=lmax]).map_err(err)?;
+    let ch = c.channels();
+    face_directions(n)
+        .into_iter()
+        .map(|dirs| {
+            let mut out = vec![0.0; dirs.len() * ch];
+            c.eval_batch(&dirs, &mut out).map_err(err)?;
+            // A truncated series rings below zero near bright sources: radiance is clamped at 0.
+            let data = out.chunks_exact(ch).flat_map(|v| [v[0].max(0.0) as f32, v[1.min(ch - 1)].max(0.0) as f32, v[2.min(ch - 1)].max(0.0) as f32]).collect();
+            Image::from_data(n, n, data).map_err(|e| ExportError::Value(e.to_string()))
+        })
+        .collect()
+}
+
+/// The source cube and its box-filtered mip pyramid (level j: `S >> j`, down to 1×1).
+pub struct Pyramid {
+    levels: Vec<EnvMap>,
+}
+
+impl Pyramid {
+    /// Resample `map` to `size`² faces (2×2 subsamples per texel) and box-filter it down.
+    pub fn new(map: &EnvMap, size: usize) -> Result<Pyramid, ExportError> {
+        let err = |e: shlight_maps::MapError| ExportError::Value(e.to_string());
+        let mut levels = vec![resample(map, Layout::Faces, size, size, 2).map_err(err)?];
+        while levels.last().expect("non-empty").face_size().unwrap_or(1) > 1 {
+            let prev = levels.last().expect("non-empty");
+            let faces: Vec<Image> = prev.images().iter().map(halve).collect();
+            levels.push(EnvMap::from_faces(faces).map_err(err)?);
+        }
+        Ok(Pyramid { levels })
+    }
+
+    /// Face size of level 0.
+    pub fn size(&self) -> usize {
+        self.levels[0].face_size().expect("faces")
+    }
+
+    /// Trilinear look-up at a fractional level (clamped to the pyramid).
+    pub fn lookup(&self, dir: [f64; 3], lod: f64) -> [f64; 3] {
+        let top = (self.levels.len() - 1) as f64;
+        let lod = lod.clamp(0.0, top);
+        let j = lod.floor() as usize;
+        let f = lod - j as f64;
+        let a = self.levels[j].lookup(dir);
+        if f == 0.0 || j + 1 >= self.levels.len() {
+            return [a[0] as f64, a[1] as f64, a[2] as f64];
+        }
+        let b = self.levels[j + 1].lookup(dir);
+        [0, 1, 2].map(|k| (1.0 - f) * a[k] as f64 + f * b[k] as f64)
+    }
+
+    /// Importance-sampled prefilter of six `n×n` faces at `alpha` with `samples` per texel;
+    /// `filtered`: Křivánek–Colbert level selection, else every sample reads level 0.
+    pub fn sample(&self, n: usize, alpha: f64, samples: u32, filtered: bool) -> Vec<Image> {
+        let lobe = ggx::sample_directions(alpha, samples);
+        // Texel solid angle of level 0 (the cube's mean) and each sample's solid angle 1/(N pdf).
+        let s = self.size() as f64;
+        let omega_p = 4.0 * PI / (6.0 * s * s);
+        let lods: Vec<f64> = lobe
+            .iter()
+            .map(|x| if filtered { (0.5 * (1.0 / (samples as f64 * x.pdf) / omega_p).log2() + 1.0).max(0.0) } else { 0.0 })
+            .collect();
+        face_directions(n)
+            .into_iter()
+            .map(|dirs| {
+                let data: Vec<f32> = dirs
+                    .par_iter()
+                    .flat_map_iter(|r| {
+                        let (t, b) = ggx::tangent_frame(*r);
+                        let (mut acc, mut wsum) = ([0.0f64; 3], 0.0);
+                        for (x, lod) in lobe.iter().zip(&lods) {
+                            let d = x.dir;
+                            let l = [0, 1, 2].map(|k| d[0] * t[k] + d[1] * b[k] + d[2] * r[k]);
+                            let v = self.lookup(l, *lod);
+                            for k in 0..3 {
+                                acc[k] += x.n_dot_l * v[k];
+                            }
+                            wsum += x.n_dot_l;
+                        }
+                        acc.map(|a| if wsum > 0.0 { (a / wsum) as f32 } else { 0.0 })
+                    })
+                    .collect();
+                Image::from_data(n, n, data).expect("sizes match")
+            })
+            .collect()
+    }
+}
+
+/// 2×2 box filter of a square face (sizes ≥ 2; a 1×1 face is returned as is).
+fn halve(im: &Image) -> Image {
+    let n = im.width();
+    if n < 2 {
+        return im.clone();
+    }
+    let h = n / 2;
+    let mut out = Image::new(h, h).expect("valid size");
+    for y in 0..h {
+        for x in 0..h {
+            let mut v = [0.0f32; 3];
+            for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                let p = im.get(2 * x + dx, 2 * y + dy);
+                for k in 0..3 {
+                    v[k] += 0.25 * p[k];
+                }
+            }
+            out.set(x, y, v);
+        }
+    }
+    out
+}
