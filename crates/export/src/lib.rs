@@ -25,7 +25,10 @@ use std::fmt;
 
 pub mod convention;
 pub mod gltf;
+pub mod ibl;
 mod json;
+pub mod ktx2;
+pub mod rgbd;
 pub mod shader;
 pub mod threejs;
 pub mod unity;
