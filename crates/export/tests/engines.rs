@@ -4,6 +4,7 @@
 mod common;
 use common::*;
 use serde_json::Value;
+use shlight_export::unity::UnityImport;
 use shlight_export::{export, ExportOptions, Target};
 use shlight_sh::ShCoeffs;
 use std::f64::consts::PI;
@@ -150,32 +151,47 @@ fn shade_sh9(k: &Value, n: [f64; 3]) -> [f64; 3] {
     out
 }
 
-/// Unity's frame: left-handed, +z forward. Our direction (x, y, z) is Unity's (x, y, −z).
-fn to_unity(d: [f64; 3]) -> [f64; 3] {
-    [d[0], d[1], -d[2]]
+/// Unity's frame: left-handed, +z forward. Our direction (x, y, z) is Unity's (x, y, −z) in a
+/// scene imported by UniGLTF, (−x, y, z) by UnityGLTF / VGltf (written out here, not taken from
+/// the library).
+fn to_unity(import: UnityImport, d: [f64; 3]) -> [f64; 3] {
+    match import {
+        UnityImport::UniGltf => [d[0], d[1], -d[2]],
+        UnityImport::UnityGltf => [-d[0], d[1], d[2]],
+    }
+}
+
+fn unity_json(c: &ShCoeffs, import: UnityImport) -> Value {
+    let e = export(Target::Unity, &radiance_file(c.clone()), &ExportOptions { unity_import: import, ..Default::default() }).unwrap();
+    serde_json::from_str(&e.text).unwrap()
 }
 
 #[test]
 fn unity_shade_sh9_is_irradiance_over_pi_in_unitys_frame() {
-    for seed in 1..=4u64 {
-        let c = random_rgb(2, seed + 20);
-        let v = exported_json(Target::Unity, &c);
-        let k = &v["shaderConstants"];
-        for d in random_dirs(100, seed) {
-            let got = shade_sh9(k, to_unity(d));
-            let e = brute_irradiance(&c, d);
-            for ch in 0..3 {
-                assert!((got[ch] - e[ch] / PI).abs() < 1e-10, "{} vs {}", got[ch], e[ch] / PI);
+    for import in UnityImport::ALL {
+        for seed in 1..=4u64 {
+            let c = random_rgb(2, seed + 20);
+            let v = unity_json(&c, import);
+            assert_eq!(v["gltfImport"], import.name());
+            let k = &v["shaderConstants"];
+            for d in random_dirs(100, seed) {
+                let got = shade_sh9(k, to_unity(import, d));
+                let e = brute_irradiance(&c, d);
+                for ch in 0..3 {
+                    assert!((got[ch] - e[ch] / PI).abs() < 1e-10, "{} vs {}", got[ch], e[ch] / PI);
+                }
             }
+            // The `sh` table and the constants agree with Unity's packing (SHAr = sh3, sh1, sh2, sh0 − sh6; …).
+            let sh: Vec<Vec<f64>> = v["sh"].as_array().unwrap().iter().map(floats).collect();
+            // (serde_json's parser may round the last bit, so compare to 1e-15.)
+            let close = |a: Vec<f64>, b: Vec<f64>| max_rel(&a, &b, 1.0) < 1e-15;
+            assert!(close(floats(&k["unity_SHAr"]), vec![sh[0][3], sh[0][1], sh[0][2], sh[0][0] - sh[0][6]]));
+            assert!(close(floats(&k["unity_SHBg"]), vec![sh[1][4], sh[1][5], 3.0 * sh[1][6], sh[1][7]]));
+            assert!(close(floats(&k["unity_SHC"]), vec![sh[0][8], sh[1][8], sh[2][8], 1.0]));
         }
-        // The `sh` table and the constants agree with Unity's packing (SHAr = sh3, sh1, sh2, sh0 − sh6; …).
-        let sh: Vec<Vec<f64>> = v["sh"].as_array().unwrap().iter().map(floats).collect();
-        // (serde_json's parser may round the last bit, so compare to 1e-15.)
-        let close = |a: Vec<f64>, b: Vec<f64>| max_rel(&a, &b, 1.0) < 1e-15;
-        assert!(close(floats(&k["unity_SHAr"]), vec![sh[0][3], sh[0][1], sh[0][2], sh[0][0] - sh[0][6]]));
-        assert!(close(floats(&k["unity_SHBg"]), vec![sh[1][4], sh[1][5], 3.0 * sh[1][6], sh[1][7]]));
-        assert!(close(floats(&k["unity_SHC"]), vec![sh[0][8], sh[1][8], sh[2][8], 1.0]));
     }
+    // The default is UniGLTF's frame.
+    assert_eq!(exported_json(Target::Unity, &random_rgb(2, 1)), unity_json(&random_rgb(2, 1), UnityImport::UniGltf));
     // A uniform sky of radiance c gives ShadeSH9 = c (Unity's ambient convention: AddAmbientLight(c)).
     let v = exported_json(Target::Unity, &constant([0.25, 0.5, 2.0]));
     let got = shade_sh9(&v["shaderConstants"], [0.0, 0.6, 0.8]);
@@ -196,11 +212,28 @@ fn unity_forward_is_our_forward() {
     }
     let v = exported_json(Target::Unity, &c);
     let k = &v["shaderConstants"];
-    // Unity's forward is +z: brightest there, darkest facing back.
+    // UniGLTF: Unity's forward is +z: brightest there, darkest facing back.
     let front = shade_sh9(k, [0.0, 0.0, 1.0])[0];
     let back = shade_sh9(k, [0.0, 0.0, -1.0])[0];
     let side = shade_sh9(k, [1.0, 0.0, 0.0])[0];
     assert!(front > side && side > back, "{front} {side} {back}");
+    // UnityGLTF / VGltf keep z and flip x: the scene (and this light) is turned 180° about y, so
+    // the light comes from Unity's −z.
+    let k = &unity_json(&c, UnityImport::UnityGltf)["shaderConstants"];
+    let (front, back) = (shade_sh9(k, [0.0, 0.0, 1.0])[0], shade_sh9(k, [0.0, 0.0, -1.0])[0]);
+    assert!(back > shade_sh9(k, [1.0, 0.0, 0.0])[0] && front < back, "{front} {back}");
+    // A light from our +x: at Unity's +x for UniGLTF, at Unity's −x for UnityGLTF.
+    let mut c_east = ShCoeffs::zeros(2, 3).unwrap();
+    let mut y_east = [0.0; 9];
+    shlight_sh::eval_basis(2, [1.0, 0.0, 0.0], &mut y_east).unwrap();
+    for (i, yi) in y_east.iter().enumerate() {
+        c_east.coeff_mut(i).fill(*yi);
+    }
+    let east = |import| {
+        let v = unity_json(&c_east, import);
+        shade_sh9(&v["shaderConstants"], [1.0, 0.0, 0.0])[0] - shade_sh9(&v["shaderConstants"], [-1.0, 0.0, 0.0])[0]
+    };
+    assert!(east(UnityImport::UniGltf) > 0.0 && east(UnityImport::UnityGltf) < 0.0);
     // And in three.js (our frame) the same light is brightest at −z.
     let t = exported_json(Target::ThreeJs, &c);
     let sh = floats(&t["object"]["sh"]);
