@@ -135,3 +135,38 @@ fn errors_name_the_file_and_leave_nothing_behind() {
     assert_eq!(shlight(&["mesh", "convert", &src]).status.code(), Some(2));
     assert_eq!(names(&d), vec!["cut.ply", "empty.obj", "range.obj"]);
 }
+
+/// A unit cube written with one normal per face: OBJ's (v, vn) pairs make 24 vertices at 8
+/// positions, 3 at each corner with 3 different normals (2 of them differ from the first).
+#[test]
+fn info_reports_split_normals_and_suggests_weld() {
+    let dir = tmpdir("split-normals");
+    let cube = dir.join("cube.obj");
+    let mut obj = String::new();
+    for &(x, y, z) in &[(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)] {
+        obj += &format!("v {x} {y} {z}\n");
+    }
+    obj += "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 0 1 0\nvn -1 0 0\nvn 1 0 0\n";
+    for (f, n) in [([1, 4, 3, 2], 1), ([5, 6, 7, 8], 2), ([1, 2, 6, 5], 3), ([4, 8, 7, 3], 4), ([1, 5, 8, 4], 5), ([2, 3, 7, 6], 6)] {
+        obj += &format!("f {}//{n} {}//{n} {}//{n} {}//{n}\n", f[0], f[1], f[2], f[3]);
+    }
+    std::fs::write(&cube, obj).unwrap();
+    let o = shlight(&["mesh", "info", cube.to_str().unwrap()]);
+    let v = json(&o);
+    assert_eq!(v["vertices"], 24);
+    assert_eq!(v["shared_positions"]["vertices"], 24);
+    assert_eq!(v["shared_positions"]["positions"], 8);
+    assert_eq!(v["shared_positions"]["split_normals"], 16);
+    let e = stderr(&o);
+    assert!(e.contains("24 vertices share 8 positions, 16 of them with a different normal") && e.contains("--weld"), "{e}");
+    // Welded: one vertex per corner, nothing shared, no note.
+    let o = shlight(&["mesh", "info", cube.to_str().unwrap(), "--weld"]);
+    let v = json(&o);
+    assert_eq!(v["vertices"], 8);
+    assert_eq!(v["shared_positions"]["vertices"], 0);
+    assert!(!stderr(&o).contains("--weld"), "{}", stderr(&o));
+    // A PLY without normals gets one computed normal per position: nothing to report.
+    let o = shlight(&["mesh", "info", &data("bun_zipper_res4.ply")]);
+    assert_eq!(json(&o)["shared_positions"]["split_normals"], 0);
+    assert!(!stderr(&o).contains("--weld"), "{}", stderr(&o));
+}

@@ -1,7 +1,8 @@
 //! The indexed triangle mesh, its repairs, normals and welding.
 use crate::error::GeometryError;
 use serde::Serialize;
-use std::collections::HashMap;
+use std::collections::hash_map::Entry;
+use std::collections::{HashMap, HashSet};
 
 /// Where the per-vertex normals came from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -53,6 +54,17 @@ pub struct RepairReport {
     pub unreferenced_vertices: usize,
     /// Anything else worth knowing: ignored lines, points or textures, missing material libraries.
     pub notes: Vec<String>,
+}
+
+/// Vertices at bit-identical positions (see [`Mesh::shared_positions`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct SharedPositions {
+    /// Vertices whose position some other vertex has too (every member of each group).
+    pub vertices: usize,
+    /// Distinct positions held by more than one vertex.
+    pub positions: usize,
+    /// Vertices, beyond the first at their position, whose normal differs from that first one's.
+    pub split_normals: usize,
 }
 
 impl RepairReport {
@@ -171,6 +183,11 @@ pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
+/// The identity of a position for welding: its bits, with −0 and +0 the same.
+fn position_key(p: [f32; 3]) -> [u32; 3] {
+    p.map(|c| if c == 0.0 { 0u32 } else { c.to_bits() })
+}
+
 fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()
 }
@@ -223,11 +240,39 @@ impl Mesh {
         self.triangles[t].map(|i| self.positions[i as usize])
     }
 
+    /// Vertices that share their position with another vertex (what [`Mesh::weld`] would merge),
+    /// and how many of those carry a normal different from the first vertex at that position:
+    /// split normals, i.e. a seam that shades, and bakes, as two separate surfaces.
+    pub fn shared_positions(&self) -> SharedPositions {
+        let mut first: HashMap<[u32; 3], usize> = HashMap::with_capacity(self.positions.len());
+        let mut out = SharedPositions::default();
+        let mut grouped: HashSet<usize> = HashSet::new();
+        for (i, &p) in self.positions.iter().enumerate() {
+            match first.entry(position_key(p)) {
+                Entry::Vacant(e) => {
+                    e.insert(i);
+                }
+                Entry::Occupied(e) => {
+                    let f = *e.get();
+                    out.vertices += 1;
+                    if grouped.insert(f) {
+                        out.vertices += 1;
+                        out.positions += 1;
+                    }
+                    if self.normals[i] != self.normals[f] {
+                        out.split_normals += 1;
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// Merge vertices with bit-identical positions (−0 and +0 count as equal). Survivors keep the
     /// order of their first occurrence; normals of merged vertices are averaged (then normalized),
     /// albedo averaged; triangles that collapse are dropped and counted as degenerate.
     pub fn weld(&mut self) {
-        let key = |p: [f32; 3]| p.map(|c| if c == 0.0 { 0u32 } else { c.to_bits() });
+        let key = position_key;
         let mut map: HashMap<[u32; 3], u32> = HashMap::with_capacity(self.positions.len());
         let mut remap = Vec::with_capacity(self.positions.len());
         let mut pos = Vec::new();

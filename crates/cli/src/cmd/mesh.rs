@@ -89,6 +89,16 @@ fn info(a: InfoArgs) -> Result<()> {
             MeshFormat::sniff(&head)
         })
         .map(|f| f.name());
+    let shared = mesh.shared_positions();
+    if shared.split_normals > 0 && !a.weld {
+        eprintln!(
+            "shlight: note: {}: {} vertices share {} positions, {} of them with a different normal (split normals: each side of such a seam shades and bakes with its own normal); if the surface is meant to be smooth there, --weld merges them and averages the normals",
+            a.file.display(),
+            shared.vertices,
+            shared.positions,
+            shared.split_normals
+        );
+    }
     let v = json!({
         "file": a.file.display().to_string(),
         "format": format,
@@ -99,6 +109,7 @@ fn info(a: InfoArgs) -> Result<()> {
         "albedo": mesh.albedo.is_some(),
         "welded": a.weld,
         "repairs": mesh.repairs,
+        "shared_positions": shared,
         "ray_offset": b.ray_offset(),
         "backend": {
             "name": tracer.name(),
