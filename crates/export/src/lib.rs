@@ -7,6 +7,7 @@
 //! | [`Target`] | what | quantity | basis / frame change |
 //! |---|---|---|---|
 //! | `threejs` | `LightProbe.toJSON()` object (`SphericalHarmonics3`, 9 × RGB) | radiance `L_i` | none (three's basis and frame are ours) |
+//! | `threejs-module` | an ES module: `new LightProbe(new SphericalHarmonics3().fromArray([...]))` | radiance `L_i` | none |
 //! | `gltf` | `EXT_lights_image_based` light, `irradianceCoefficients` (9 × RGB) | irradiance `E_i = Â_l L_i` | Condon–Shortley sign `(−1)^|m|`; frame unchanged |
 //! | `unity` | `SphericalHarmonicsL2` `sh[rgb, 9]` + the 7 `unity_SH*` shader constants | `ShadeSH9 = E/π`: `s_i = Â_l/π · K_i · L_i` | z flipped (left-handed): `(−1)^(l+m)` |
 //! | `glsl`, `hlsl`, `wgsl` | a self-contained snippet: `shlight_radiance`, `shlight_irradiance`, `shlight_diffuse` | radiance embedded, `Â_l` in code | none (our frame) |
@@ -40,6 +41,7 @@ pub const MAX_SHADER_LMAX: usize = 4;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Target {
     ThreeJs,
+    ThreeJsModule,
     Gltf,
     Unity,
     Glsl,
@@ -48,12 +50,13 @@ pub enum Target {
 }
 
 impl Target {
-    pub const ALL: [Target; 6] = [Target::ThreeJs, Target::Gltf, Target::Unity, Target::Glsl, Target::Hlsl, Target::Wgsl];
+    pub const ALL: [Target; 7] = [Target::ThreeJs, Target::ThreeJsModule, Target::Gltf, Target::Unity, Target::Glsl, Target::Hlsl, Target::Wgsl];
 
     /// The name used on the command line (`--to NAME`).
     pub fn name(self) -> &'static str {
         match self {
             Target::ThreeJs => "threejs",
+            Target::ThreeJsModule => "threejs-module",
             Target::Gltf => "gltf",
             Target::Unity => "unity",
             Target::Glsl => "glsl",
@@ -69,7 +72,7 @@ impl Target {
 
     /// Whether the target holds exactly nine coefficients (`lmax = 2`).
     pub fn is_nine_coefficient(self) -> bool {
-        matches!(self, Target::ThreeJs | Target::Gltf | Target::Unity)
+        matches!(self, Target::ThreeJs | Target::ThreeJsModule | Target::Gltf | Target::Unity)
     }
 
     /// Whether the target is a shader snippet.
@@ -168,6 +171,7 @@ pub fn export(target: Target, file: &CoeffsFile, opts: &ExportOptions) -> Result
     let name = opts.name.as_deref().unwrap_or("shlight");
     let text = match target {
         Target::ThreeJs => threejs::export(&rgb, name),
+        Target::ThreeJsModule => threejs::export_module(&rgb, name, file.source.as_deref()),
         Target::Gltf => gltf::export(&rgb, name),
         Target::Unity => unity::export(&rgb, opts.unity_import),
         Target::Glsl | Target::Hlsl | Target::Wgsl => {
@@ -190,6 +194,7 @@ pub fn export(target: Target, file: &CoeffsFile, opts: &ExportOptions) -> Result
 pub fn import(target: Target, text: &str) -> Result<ShCoeffs, ExportError> {
     match target {
         Target::ThreeJs => threejs::import(text),
+        Target::ThreeJsModule => threejs::import_module(text),
         Target::Gltf => gltf::import(text),
         Target::Unity => unity::import(text),
         Target::Glsl | Target::Hlsl | Target::Wgsl => shader::import(target, text),
