@@ -47,6 +47,8 @@ pub enum Command {
     Shrm(cmd::shrm::Args),
     /// Real-time relighting in the browser (WebGL2): serve the viewer on 127.0.0.1, or --export a static folder.
     View(cmd::view::Args),
+    /// Prefiltered image-based lighting (GGX split sum): specular cube mip chain, DFG table, irradiance SH as KTX2, PNG/EXR or glTF.
+    Ibl(cmd::ibl::Args),
 }
 
 /// What `shlight --version` prints after the name: the version and the ray-tracing backends
@@ -85,5 +87,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Demo(a) => cmd::demo::run(a),
         Command::Shrm(a) => cmd::shrm::run(a),
         Command::View(a) => cmd::view::run(a),
+        Command::Ibl(a) => cmd::ibl::run(a),
     }
 }

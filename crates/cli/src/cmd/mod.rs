@@ -15,3 +15,4 @@ pub mod shrm;
 pub mod compare;
 pub mod demo;
 pub mod view;
+pub mod ibl;
