@@ -267,6 +267,8 @@ fn render<'py>(
         with_shrm: shrm.is_some(),
         with_prt: prt.is_some(),
         save_prt: false,
+        backfaces: None,
+        visibility: None,
         spelling: Spelling::Python,
     };
     let brdf = req.check_modes().map_err(value_error)?;

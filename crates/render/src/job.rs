@@ -17,8 +17,8 @@
 use crate::environment::{rotate_coeffs, to_rgb, Environment};
 use crate::error::{RenderError, Result};
 use crate::figures::{auto_exposure, diffuse_sh};
-use crate::mesh::{trace_primary, HitBuffer, Scene, VertexAlbedo};
-use crate::pathtrace::{path_trace_cancellable, path_trace_glossy, GlossyMaterial, PathOptions, PathStats, Sampling, Visibility};
+use crate::mesh::{trace_primary_with, BackFaces, HitBuffer, Scene, VertexAlbedo};
+use crate::pathtrace::{path_trace_glossy, path_trace_visibility, GlossyMaterial, PathOptions, PathStats, Sampling, Visibility};
 use crate::perspective::PerspectiveCamera;
 use crate::prt::{render_diffuse, render_glossy};
 use crate::shrm_build::SPECTRUM_LMAX;
@@ -121,6 +121,25 @@ impl Background {
     }
 }
 
+/// The back-face policy by name: `"black"` or `"two-sided"`.
+pub fn parse_backfaces(s: &str) -> Result<BackFaces> {
+    s.parse::<BackFaces>().map_err(|_| RenderError::new(format!("back faces '{s}': expected 'black' or 'two-sided'")))
+}
+
+/// The path tracer's visibility by name: `"on"` or `"off"`.
+pub fn parse_visibility(s: &str) -> Result<Visibility> {
+    match s {
+        "on" => Ok(Visibility::On),
+        "off" => Ok(Visibility::Off),
+        s => Err(RenderError::new(format!("visibility '{s}': expected 'on' or 'off'"))),
+    }
+}
+
+/// The back-face policy of a render without a transfer and without the option: two-sided (open
+/// scanned meshes show their back sides through holes and folds; a closed, consistently oriented
+/// mesh shows none, so two-sided changes nothing there).
+pub const DEFAULT_BACKFACES: BackFaces = BackFaces::TwoSided;
+
 /// The path tracer's sampling by name: `"mis"` or `"cosine"`.
 pub fn parse_sampling(s: &str) -> Result<Sampling> {
     match s {
@@ -165,6 +184,11 @@ pub struct RenderRequest {
     pub with_albedo: bool,
     /// Whether the transfer baked on the fly is to be saved (the CLI's `--save-prt`).
     pub save_prt: bool,
+    /// What back-face hits show (`None`: a given transfer's policy, else [`DEFAULT_BACKFACES`]).
+    pub backfaces: Option<BackFaces>,
+    /// Mode reference: whether the gathering rays are traced (`None`: on). Off: direct
+    /// environment light only, no self-shadowing, 0 bounces.
+    pub visibility: Option<Visibility>,
     pub spelling: Spelling,
 }
 
@@ -194,7 +218,36 @@ impl RenderRequest {
             with_prt: false,
             with_albedo: false,
             save_prt: false,
+            backfaces: None,
+            visibility: None,
             spelling,
+        }
+    }
+
+    /// The back-face policy of the render: the given transfer's (its header), else the option's,
+    /// else [`DEFAULT_BACKFACES`].
+    pub fn backfaces_for(&self, prt: Option<&PrtFile>) -> BackFaces {
+        match prt {
+            Some(p) => p.header.backfaces(),
+            None => self.backfaces.unwrap_or(DEFAULT_BACKFACES),
+        }
+    }
+
+    /// A given transfer fixes the policy: an option that differs is refused (a usage error of the
+    /// front end), naming the file's policy.
+    pub fn check_transfer_backfaces(&self, prt: &PrtFile, name: &str) -> Result<()> {
+        let file = prt.header.backfaces();
+        match self.backfaces {
+            Some(b) if b != file => Err(RenderError::new(format!(
+                "{} {} conflicts with {name}, baked with back faces {}: leave out {} (a render uses the transfer's policy) or bake again with {} {}",
+                self.spelling.option("backfaces"),
+                self.spelling.value(b.name()),
+                file.name(),
+                self.spelling.option("backfaces"),
+                self.spelling.option("backfaces"),
+                self.spelling.value(b.name())
+            ))),
+            _ => Ok(()),
         }
     }
 
@@ -285,6 +338,17 @@ impl RenderRequest {
         };
         if matches!(mode, RenderMode::Irradiance | RenderMode::Unshadowed | RenderMode::Shadowed | RenderMode::Glossy | RenderMode::Shrm) && self.bounces.is_some() {
             return Err(RenderError::new(format!("{} is for {} and {}", o("bounces"), sp.mode("interreflected"), sp.mode("reference"))));
+        }
+        if mode != RenderMode::Reference && self.visibility.is_some() {
+            return Err(RenderError::new(format!("{} is for {} (the path tracer)", o("visibility"), sp.mode("reference"))));
+        }
+        if self.visibility == Some(Visibility::Off) && self.bounces.is_some() {
+            return Err(RenderError::new(format!(
+                "{} {} gathers the environment directly (no bounces): leave out {}",
+                o("visibility"),
+                sp.value("off"),
+                o("bounces")
+            )));
         }
         Ok(brdf)
     }
@@ -552,8 +616,21 @@ pub fn render_job(req: &RenderRequest, inp: &RenderInputs, hooks: &Hooks) -> std
 
     progress.stage("primary rays", 1, STEP);
     let t = Instant::now();
-    let hits = trace_primary(scene, &camera);
-    note(format!("traced {}×{} primary rays in {:.3} s ({} pixels cover the mesh)", req.width, req.height, t.elapsed().as_secs_f64(), hits.covered()));
+    if let Some((p, name)) = inp.prt {
+        req.check_transfer_backfaces(p, name)?;
+    }
+    let backfaces = req.backfaces_for(inp.prt.map(|(p, _)| p));
+    let hits = trace_primary_with(scene, &camera, backfaces);
+    note(format!(
+        "traced {}×{} primary rays in {:.3} s ({} pixels cover the mesh; back faces {}: {} back-face pixels{})",
+        req.width,
+        req.height,
+        t.elapsed().as_secs_f64(),
+        hits.covered(),
+        backfaces.name(),
+        hits.hits.iter().flatten().filter(|h| !h.front).count(),
+        if backfaces == BackFaces::Black { ", black" } else { ", shaded from their back sides" }
+    ));
 
     let (mut baked, mut built_shrm, mut path_stats) = (None, None, None);
     let t = Instant::now();
@@ -610,7 +687,8 @@ pub fn render_job(req: &RenderRequest, inp: &RenderInputs, hooks: &Hooks) -> std
             img
         }
         RenderMode::Reference => {
-            let bounces = req.bounces.unwrap_or(2);
+            let visibility = req.visibility.unwrap_or(Visibility::On);
+            let bounces = if visibility == Visibility::Off { 0 } else { req.bounces.unwrap_or(2) };
             let spp = req.spp.unwrap_or(64);
             let pt_env = match req.light_lmax {
                 Some(l) => Environment::Sh(base.with_lmax(l)?),
@@ -619,7 +697,7 @@ pub fn render_job(req: &RenderRequest, inp: &RenderInputs, hooks: &Hooks) -> std
             let auto = if matches!(pt_env, Environment::Sh(_)) { Sampling::Cosine } else { Sampling::Mis };
             let sampling = req.sampling.unwrap_or(auto);
             let o = PathOptions { spp, bounces, seed: req.seed, sampling };
-            let front = hits.hits.iter().filter(|h| h.is_some_and(|h| h.front)).count();
+            let front = hits.hits.iter().flatten().filter(|h| hits.shades(h)).count();
             progress.stage(PATH_TRACING, front as u64, "pixels");
             let seen = AtomicUsize::new(0);
             let report = |done: usize, _total: usize| {
@@ -637,12 +715,13 @@ pub fn render_job(req: &RenderRequest, inp: &RenderInputs, hooks: &Hooks) -> std
                 None => None,
             };
             let (img, st) = match &material {
-                Some(m) => path_trace_glossy(scene, &hits, &pt_env, &inp.albedo.1, m, Visibility::On, &o, &report, &|| progress.cancelled())?,
-                None => path_trace_cancellable(scene, &hits, &pt_env, &inp.albedo.1, &o, &report, &|| progress.cancelled())?,
+                Some(m) => path_trace_glossy(scene, &hits, &pt_env, &inp.albedo.1, m, visibility, &o, &report, &|| progress.cancelled())?,
+                None => path_trace_visibility(scene, &hits, &pt_env, &inp.albedo.1, visibility, &o, &report, &|| progress.cancelled())?,
             };
             note(format!(
-                "path traced {} pixels × {spp} spp ({}direct + {bounces} bounce{}, {} sampling, light: {}) in {:.2} s: {:.2} M samples/s, {:.2} M rays/s",
+                "path traced {} pixels × {spp} spp ({}{}direct + {bounces} bounce{}, {} sampling, light: {}) in {:.2} s: {:.2} M samples/s, {:.2} M rays/s",
                 st.pixels,
+                if visibility == Visibility::Off { "visibility off: " } else { "" },
                 match &material {
                     Some(m) => format!("surface {} × {} + {} × Lambert, ", m.ks, m.brdf.canonical(), m.kd),
                     None => String::new(),
@@ -701,15 +780,17 @@ pub fn render_job(req: &RenderRequest, inp: &RenderInputs, hooks: &Hooks) -> std
                         albedo: inp.albedo.0.clone(),
                         seed: req.seed,
                         welded: inp.welded,
+                        backfaces,
                         ..Default::default()
                     };
                     let r = bake(&scene.mesh, scene.tracer.as_ref(), &o, progress).map_err(|e| JobError::Bake(e.with_file(Path::new(inp.mesh_name))))?;
                     note(format!(
-                        "baked {} transfer on the fly: lmax {prt_lmax}, {} rays per vertex{}{}, seed {} ({:.2} s; pass {} to reuse a bake)",
+                        "baked {} transfer on the fly: lmax {prt_lmax}, {} rays per vertex{}{}, back faces {}, seed {} ({:.2} s; pass {} to reuse a bake)",
                         bmode.name(),
                         if bmode == Mode::Unshadowed { 0 } else { req.samples() },
                         if bounces > 0 { format!(", {bounces} bounces") } else { String::new() },
                         if glossy { ", glossy matrices" } else { "" },
+                        backfaces.name(),
                         req.seed,
                         r.stats.total_seconds,
                         sp.option("prt")

@@ -8,10 +8,14 @@
 //! * **Per-pixel shading** (SH irradiance at the interpolated normal, brute force, mirrors) goes
 //!   through the sphere figures' [`GBuffer`] ([`HitBuffer::gbuffer`]), so the same shaders draw
 //!   spheres and meshes.
-//! * **Back faces**: a primary ray that meets a triangle from behind (geometric normal
-//!   `(p1−p0)×(p2−p0)` facing away from the eye) sees the inside of the object, which PRT says
-//!   nothing about (the bake lets back faces reflect nothing); such pixels are black in every
-//!   mode, the path tracer included, and count as covered.
+//! * **Back faces** ([`BackFaces`], chosen per [`HitBuffer`] by [`trace_primary_with`]): a
+//!   primary ray that meets a triangle from behind (geometric normal `(p1−p0)×(p2−p0)` facing
+//!   away from the eye) is, with [`BackFaces::Black`] (what [`trace_primary`] gives, the behaviour
+//!   before the policy), black in every mode, the path tracer included; with
+//!   [`BackFaces::TwoSided`] it is shaded as a front hit with both normals flipped
+//!   ([`PixelHit::normal`] and [`PixelHit::geo_normal`] then face the eye) and per-vertex values
+//!   of the back sides (a two-sided bake's back block). Either way such pixels count as covered
+//!   and [`PixelHit::front`] says which side was met.
 //! * Pixels no ray hits are the background (see [`HitBuffer::fill_background`]).
 use crate::camera::{GBuffer, SurfacePoint};
 use crate::error::{RenderError, Result};
@@ -19,6 +23,7 @@ use crate::perspective::PerspectiveCamera;
 use rayon::prelude::*;
 use shlight_geometry::{Backend, Hit, Mesh, Ray, RayTracer};
 use shlight_maps::Image;
+pub use shlight_transfer::format::BackFaces;
 
 /// A mesh and a ray tracer built over its triangles.
 pub struct Scene {
@@ -88,9 +93,9 @@ pub struct PixelHit {
     pub bary: [f32; 3],
     /// The hit point.
     pub position: [f32; 3],
-    /// Unit shading normal (interpolated vertex normals).
+    /// Unit shading normal (interpolated vertex normals; flipped at a two-sided back hit).
     pub normal: [f32; 3],
-    /// Unit geometric normal of the triangle.
+    /// Unit geometric normal of the triangle (flipped at a two-sided back hit).
     pub geo_normal: [f32; 3],
     /// Whether the ray met the triangle's front side.
     pub front: bool,
@@ -105,13 +110,22 @@ pub struct HitBuffer {
     /// Unit ray direction per pixel (from the eye).
     pub dirs: Vec<[f64; 3]>,
     pub eye: [f64; 3],
+    /// Whether back-face hits are shaded (two-sided) or black.
+    pub backfaces: BackFaces,
 }
 
 /// Rays per batch handed to the tracer.
 const PRIMARY_CHUNK: usize = 1024;
 
-/// Trace one ray per pixel centre.
+/// Trace one ray per pixel centre; back-face hits black ([`BackFaces::Black`]).
 pub fn trace_primary(scene: &Scene, cam: &PerspectiveCamera) -> HitBuffer {
+    trace_primary_with(scene, cam, BackFaces::Black)
+}
+
+/// Trace one ray per pixel centre, back-face hits treated by `backfaces`: two-sided flips a back
+/// hit's shading and geometric normals toward the eye (see the module docs).
+pub fn trace_primary_with(scene: &Scene, cam: &PerspectiveCamera, backfaces: BackFaces) -> HitBuffer {
+    let flip = backfaces == BackFaces::TwoSided;
     let dirs = cam.dirs();
     let eye = [cam.eye[0] as f32, cam.eye[1] as f32, cam.eye[2] as f32];
     let hits: Vec<Option<PixelHit>> = dirs
@@ -128,12 +142,13 @@ pub fn trace_primary(scene: &Scene, cam: &PerspectiveCamera) -> HitBuffer {
                         let bary = [1.0 - h.u - h.v, h.u, h.v];
                         let geo = scene.mesh.geometric_normal(t);
                         let front = geo[0] as f64 * d[0] + geo[1] as f64 * d[1] + geo[2] as f64 * d[2] < 0.0;
+                        let sign = if flip && !front { -1.0 } else { 1.0 };
                         PixelHit {
                             triangle: h.triangle,
                             bary,
                             position: scene.mesh.surface_point(t, h.u, h.v),
-                            normal: scene.shading_normal(t, bary),
-                            geo_normal: geo,
+                            normal: scene.shading_normal(t, bary).map(|c| sign * c),
+                            geo_normal: geo.map(|c| sign * c),
                             front,
                         }
                     })
@@ -141,10 +156,21 @@ pub fn trace_primary(scene: &Scene, cam: &PerspectiveCamera) -> HitBuffer {
                 .collect::<Vec<_>>()
         })
         .collect();
-    HitBuffer { width: cam.width, height: cam.height, hits, dirs, eye: cam.eye }
+    HitBuffer { width: cam.width, height: cam.height, hits, dirs, eye: cam.eye, backfaces }
 }
 
 impl HitBuffer {
+    /// Whether a hit is shaded: every front hit, and back hits when two-sided.
+    #[inline]
+    pub fn shades(&self, h: &PixelHit) -> bool {
+        h.front || self.backfaces == BackFaces::TwoSided
+    }
+
+    /// Hits that are drawn black: back-face hits under [`BackFaces::Black`].
+    pub fn black_hits(&self) -> usize {
+        self.hits.iter().flatten().filter(|h| !self.shades(h)).count()
+    }
+
     /// Pixels some ray hit (front or back).
     pub fn covered(&self) -> usize {
         self.hits.iter().filter(|h| h.is_some()).count()
@@ -156,15 +182,15 @@ impl HitBuffer {
         Image::from_data(self.width, self.height, data).expect("size of a valid camera")
     }
 
-    /// The front-facing hits as the sphere figures' [`GBuffer`] (position, shading normal,
-    /// direction to the eye), for per-pixel shaders.
+    /// The shaded hits ([`HitBuffer::shades`]) as the sphere figures' [`GBuffer`] (position,
+    /// shading normal, direction to the eye), for per-pixel shaders.
     pub fn gbuffer(&self) -> GBuffer {
         let points = self
             .hits
             .iter()
             .enumerate()
             .filter_map(|(k, h)| {
-                let h = h.as_ref().filter(|h| h.front)?;
+                let h = h.as_ref().filter(|h| self.shades(h))?;
                 let d = self.dirs[k];
                 Some(SurfacePoint {
                     pixel: [k % self.width, k / self.width],
@@ -178,24 +204,30 @@ impl HitBuffer {
     }
 
     /// An image of per-vertex values (`channels` = 1 or 3 per vertex; one is replicated),
-    /// interpolated with each pixel's barycentrics; back-face hits and background black.
+    /// interpolated with each pixel's barycentrics; hits not shaded and background black.
+    /// `per_vertex` holds one value set per vertex (`vertices × channels`, used for both sides),
+    /// or two (`2 × vertices × channels`: the front sides, then the back sides, which two-sided
+    /// back hits use).
     pub fn interpolate(&self, mesh: &Mesh, per_vertex: &[f32], channels: usize) -> Result<Image> {
-        if !(channels == 1 || channels == 3) || per_vertex.len() != mesh.positions.len() * channels {
+        let nv = mesh.positions.len();
+        if !(channels == 1 || channels == 3) || (per_vertex.len() != nv * channels && per_vertex.len() != 2 * nv * channels) {
             return Err(RenderError::new(format!(
-                "per-vertex values: {} values for {} vertices × {channels} channels",
+                "per-vertex values: {} values for {} vertices × {channels} channels (one or two sides)",
                 per_vertex.len(),
                 mesh.positions.len()
             )));
         }
+        let two = per_vertex.len() == 2 * nv * channels;
         let mut img = Image::new(self.width, self.height)?;
         img.data_mut().par_chunks_mut(3).zip(self.hits.par_iter()).for_each(|(px, h)| {
-            if let Some(h) = h.filter(|h| h.front) {
+            if let Some(h) = h.filter(|h| self.shades(h)) {
                 let tri = mesh.triangles[h.triangle as usize];
+                let base = if two && !h.front { nv } else { 0 };
                 let mut v = [0.0f32; 3];
                 for (k, &i) in tri.iter().enumerate() {
                     for (c, vc) in v.iter_mut().enumerate() {
                         let src = if channels == 1 { 0 } else { c };
-                        *vc += h.bary[k] * per_vertex[i as usize * channels + src];
+                        *vc += h.bary[k] * per_vertex[(base + i as usize) * channels + src];
                     }
                 }
                 px.copy_from_slice(&v);
@@ -204,10 +236,10 @@ impl HitBuffer {
         Ok(img)
     }
 
-    /// Multiply every front-hit pixel by the albedo there.
+    /// Multiply every shaded pixel by the albedo there (one albedo for both sides).
     pub fn apply_albedo(&self, img: &mut Image, mesh: &Mesh, albedo: &VertexAlbedo) {
         img.data_mut().par_chunks_mut(3).zip(self.hits.par_iter()).for_each(|(px, h)| {
-            if let Some(h) = h.filter(|h| h.front) {
+            if let Some(h) = h.filter(|h| self.shades(h)) {
                 let a = albedo.at(mesh.triangles[h.triangle as usize], h.bary);
                 for c in 0..3 {
                     px[c] *= a[c];
@@ -281,5 +313,21 @@ mod tests {
         let img = hb.interpolate(&s.mesh, &vec![1.0; s.mesh.positions.len()], 1).unwrap();
         assert!(img.data().iter().all(|&v| v == 0.0));
         assert!(hb.gbuffer().points.is_empty());
+        assert_eq!(hb.black_hits(), 64);
+        // Two-sided: the same hits, normals toward the eye, shaded with the back values.
+        let two = trace_primary_with(&s, &cam, BackFaces::TwoSided);
+        assert_eq!(two.black_hits(), 0);
+        for (k, (a, b)) in hb.hits.iter().zip(&two.hits).enumerate() {
+            let (a, b) = (a.unwrap(), b.unwrap());
+            assert_eq!((a.triangle, a.bary, a.front), (b.triangle, b.bary, b.front));
+            assert_eq!(a.normal.map(|c| -c), b.normal);
+            let d = two.dirs[k];
+            assert!(b.normal[0] as f64 * d[0] + b.normal[1] as f64 * d[1] + b.normal[2] as f64 * d[2] < 0.0);
+        }
+        let nv = s.mesh.positions.len();
+        let sides: Vec<f32> = (0..2 * nv).map(|k| if k < nv { 1.0 } else { 0.25 }).collect();
+        let img = two.interpolate(&s.mesh, &sides, 1).unwrap();
+        assert!(img.data().iter().all(|&v| (v - 0.25).abs() < 1e-6));
+        assert_eq!(two.gbuffer().points.len(), 64);
     }
 }

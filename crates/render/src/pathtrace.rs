@@ -11,8 +11,10 @@
 //! `(ρ/π) cos θ / pdf` is just ρ), starting off the surface by the model's ray offset on the side
 //! the direction points into (as the PRT bake does). A segment that escapes adds
 //! `throughput · L(direction)`; one that hits a front face continues from there with
-//! `throughput *= ρ(hit)` unless it was the last allowed segment; a back-face hit ends the path
-//! with nothing (the PRT bake's rule: back faces block and reflect nothing). With `B` bounces this
+//! `throughput *= ρ(hit)` unless it was the last allowed segment; a back-face hit follows the
+//! hit buffer's [`BackFaces`] policy, as the PRT bake does: black ends the path with nothing
+//! (back faces block and reflect nothing), two-sided continues from it as from a front hit with
+//! the shading and geometric normals flipped (same albedo). With `B` bounces this
 //! estimates exactly what interreflected PRT with `B` bounces approximates, `B = 0` being
 //! shadowed PRT. The first direction of a pixel's samples is stratified (one jittered sample per
 //! cell of an `a × b` grid, `a·b = spp`); later ones are independent.
@@ -37,7 +39,7 @@
 //! bit-identical for a seed on any number of threads.
 use crate::environment::Environment;
 use crate::error::{RenderError, Result};
-use crate::mesh::{HitBuffer, Scene, VertexAlbedo};
+use crate::mesh::{BackFaces, HitBuffer, Scene, VertexAlbedo};
 use rayon::prelude::*;
 use shlight_geometry::{spawn_ray, Hit, Ray};
 use shlight_maps::Image;
@@ -249,7 +251,8 @@ fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// Path trace every front-facing primary hit; background and back-face pixels stay black.
+/// Path trace every shaded primary hit ([`HitBuffer::shades`]: front hits, and back hits of a
+/// two-sided hit buffer); background and unshaded back-face pixels stay black.
 /// `progress(done, total)` is called (from worker threads) as pixels finish.
 pub fn path_trace(
     scene: &Scene,
@@ -275,7 +278,36 @@ pub fn path_trace_cancellable(
     progress: &(dyn Fn(usize, usize) + Sync),
     cancelled: &(dyn Fn() -> bool + Sync),
 ) -> Result<(Image, PathStats)> {
-    trace(scene, hits, env, albedo, None, o, progress, cancelled)
+    trace(scene, hits, env, albedo, None, Visibility::On, o, progress, cancelled)
+}
+
+/// The diffuse tracer with a choice of [`Visibility`]: [`path_trace_cancellable`] with
+/// [`Visibility::On`]; with [`Visibility::Off`] (0 bounces only) every gathering direction sees
+/// the environment, nothing is traced: `ρ ∫ L max(n·s, 0) ds / π` at each shaded hit, direct
+/// environment light with no self-shadowing (what an SH reflection map or unshadowed PRT models).
+#[allow(clippy::too_many_arguments)]
+pub fn path_trace_visibility(
+    scene: &Scene,
+    hits: &HitBuffer,
+    env: &Environment,
+    albedo: &VertexAlbedo,
+    visibility: Visibility,
+    o: &PathOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    cancelled: &(dyn Fn() -> bool + Sync),
+) -> Result<(Image, PathStats)> {
+    check_visibility(visibility, o)?;
+    trace(scene, hits, env, albedo, None, visibility, o, progress, cancelled)
+}
+
+fn check_visibility(visibility: Visibility, o: &PathOptions) -> Result<()> {
+    if visibility == Visibility::Off && o.bounces > 0 {
+        return Err(RenderError::new(format!(
+            "visibility off gathers the environment directly ({} bounces asked): give 0 bounces",
+            o.bounces
+        )));
+    }
+    Ok(())
 }
 
 /// Whether the primary hits' gathering rays are traced against the mesh.
@@ -313,13 +345,8 @@ pub fn path_trace_glossy(
     progress: &(dyn Fn(usize, usize) + Sync),
     cancelled: &(dyn Fn() -> bool + Sync),
 ) -> Result<(Image, PathStats)> {
-    if visibility == Visibility::Off && o.bounces > 0 {
-        return Err(RenderError::new(format!(
-            "visibility off gathers the environment directly ({} bounces asked): give 0 bounces",
-            o.bounces
-        )));
-    }
-    trace(scene, hits, env, albedo, Some((material, visibility)), o, progress, cancelled)
+    check_visibility(visibility, o)?;
+    trace(scene, hits, env, albedo, Some(material), visibility, o, progress, cancelled)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -328,7 +355,8 @@ fn trace(
     hits: &HitBuffer,
     env: &Environment,
     albedo: &VertexAlbedo,
-    glossy: Option<(&GlossyMaterial, Visibility)>,
+    glossy: Option<&GlossyMaterial>,
+    visibility: Visibility,
     o: &PathOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
     cancelled: &(dyn Fn() -> bool + Sync),
@@ -349,7 +377,8 @@ fn trace(
         Sampling::Mis => Some(EnvSampler::new(env, ENV_SAMPLER_ROWS)),
         Sampling::Cosine => None,
     };
-    let pixels: Vec<usize> = (0..hits.hits.len()).filter(|&k| hits.hits[k].is_some_and(|h| h.front)).collect();
+    let pixels: Vec<usize> = (0..hits.hits.len()).filter(|&k| hits.hits[k].is_some_and(|h| hits.shades(&h))).collect();
+    let two_sided = hits.backfaces == BackFaces::TwoSided;
     let total = pixels.len();
     let done = AtomicUsize::new(0);
     let (a, b) = grid_dims(o.spp);
@@ -367,7 +396,7 @@ fn trace(
             let mut acc = vec![[0.0f64; 3]; chunk.len()];
             let mut paths: Vec<PathState> = Vec::with_capacity(chunk.len() * o.spp);
             for (slot, &k) in chunk.iter().enumerate() {
-                let h = hits.hits[k].expect("front hits only");
+                let h = hits.hits[k].expect("shaded hits only");
                 let alb = albedo.at(mesh.triangles[h.triangle as usize], h.bary);
                 for s in 0..o.spp {
                     paths.push(PathState {
@@ -404,7 +433,7 @@ fn trace(
                 lw.clear();
                 // The primary vertex of a glossy trace: its own lobes (see path_trace_glossy).
                 let glossy_here = if depth == 0 { glossy } else { None };
-                let unseen = glossy_here.is_some_and(|(_, vis)| vis == Visibility::Off);
+                let unseen = depth == 0 && visibility == Visibility::Off;
                 gpc.clear();
                 lrgb.clear();
                 for (pi, ps) in paths.iter_mut().enumerate() {
@@ -412,7 +441,7 @@ fn trace(
                         let (i, j) = (s as usize / b, s as usize % b);
                         ((i as f64 + r.next_f64()) / a as f64, (j as f64 + r.next_f64()) / b as f64)
                     };
-                    if let Some((mat, _)) = glossy_here {
+                    if let Some(mat) = glossy_here {
                         let k = chunk[ps.slot as usize];
                         let dv = hits.dirs[k];
                         let v = [-dv[0], -dv[1], -dv[2]];
@@ -559,10 +588,15 @@ fn trace(
                         let Some(h) = hit[k] else { continue };
                         let d = dirs[k];
                         let t = h.triangle as usize;
-                        let ng = mesh.geometric_normal(t);
-                        if dot(ng, d) >= 0.0 {
-                            continue; // back face: blocks, reflects nothing
+                        let mut ng = mesh.geometric_normal(t);
+                        // A back face blocks and reflects nothing (black), or is the front of
+                        // the other side (two-sided: both normals flipped below).
+                        let back = dot(ng, d) >= 0.0;
+                        if back && !two_sided {
+                            continue;
                         }
+                        let sign = if back { -1.0 } else { 1.0 };
+                        ng = ng.map(|c| sign * c);
                         let bary = [1.0 - h.u - h.v, h.u, h.v];
                         let alb = albedo.at(mesh.triangles[t], bary);
                         for (tp, a) in ps.throughput.iter_mut().zip(alb) {
@@ -572,7 +606,7 @@ fn trace(
                             continue;
                         }
                         ps.p = mesh.surface_point(t, h.u, h.v);
-                        ps.n = scene.shading_normal(t, bary);
+                        ps.n = scene.shading_normal(t, bary).map(|c| sign * c);
                         ps.ng = ng;
                         next.push(ps);
                     }

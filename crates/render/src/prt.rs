@@ -9,6 +9,11 @@
 //!   own reflected view direction `R = 2(N·V)N − V` (N the interpolated normal, V toward the
 //!   eye): `B = Σ_lm c_l L'_lm y_lm(R)`, `c_l` the Phong convolution factors. So highlights move
 //!   with the per-pixel view even on a coarse mesh; only the incident light is interpolated.
+//! * Back faces: with a two-sided hit buffer and a two-sided bake, a back hit blends the back
+//!   sides' `B_p = T̃_p · L` (the bake's back block) and, in glossy, evaluates the lobe about
+//!   the flipped normal on the same `L'_p` (the glossy matrices cover the whole sphere, rays below
+//!   the tangent plane leaving from the back side). A two-sided hit buffer with a bake of black
+//!   back faces is refused (the transfer has nothing to shade the back sides with).
 use crate::error::{RenderError, Result};
 use crate::mesh::HitBuffer;
 use rayon::prelude::*;
@@ -16,10 +21,11 @@ use shlight_geometry::Mesh;
 use shlight_maps::Image;
 use shlight_sh::zonal::phong_factors;
 use shlight_sh::{eval_basis, ShCoeffs};
+use crate::mesh::BackFaces;
 use shlight_transfer::{DiffuseRelighter, Lighting, PrtFile};
 
 /// Per-vertex diffuse exit radiance `T_p · L`, RGB (`[vertex][3]`), of RGB (or grey) light
-/// coefficients (lmax ≥ the transfer's; already rotated).
+/// coefficients (lmax ≥ the transfer's; already rotated); the front sides only.
 pub fn vertex_radiance(prt: &PrtFile, light: &ShCoeffs) -> Result<Vec<f32>> {
     let lmax = prt.header.lmax as usize;
     let lit = Lighting::new(light, lmax, None)?;
@@ -32,20 +38,36 @@ pub fn vertex_radiance(prt: &PrtFile, light: &ShCoeffs) -> Result<Vec<f32>> {
     }
 }
 
-/// A diffuse PRT image: per-vertex radiance interpolated per pixel.
+/// [`vertex_radiance`] of both sides of a two-sided bake (`[side][vertex][3]`, front then back);
+/// the front sides only for a bake of black back faces.
+pub fn vertex_radiance_sides(prt: &PrtFile, light: &ShCoeffs) -> Result<Vec<f32>> {
+    let mut front = vertex_radiance(prt, light)?;
+    if prt.header.backfaces() == BackFaces::TwoSided {
+        // The back block relit as a one-sided transfer of the same shape.
+        let back = PrtFile { header: prt.header.clone(), diffuse: prt.diffuse[prt.front_diffuse().len()..].to_vec(), normals: Vec::new(), glossy: Vec::new() };
+        front.extend(vertex_radiance(&back, light)?);
+    }
+    Ok(front)
+}
+
+/// A diffuse PRT image: per-vertex radiance interpolated per pixel (back hits of a two-sided
+/// hit buffer from the back sides').
 pub fn render_diffuse(hits: &HitBuffer, mesh: &Mesh, prt: &PrtFile, light: &ShCoeffs) -> Result<Image> {
-    check_prt(mesh, prt)?;
-    let v = vertex_radiance(prt, light)?;
+    check_prt(mesh, prt, hits)?;
+    let v = vertex_radiance_sides(prt, light)?;
     hits.interpolate(mesh, &v, 3)
 }
 
-fn check_prt(mesh: &Mesh, prt: &PrtFile) -> Result<()> {
+fn check_prt(mesh: &Mesh, prt: &PrtFile, hits: &HitBuffer) -> Result<()> {
     if prt.vertices() != mesh.positions.len() {
         return Err(RenderError::new(format!(
             "the transfer has {} vertices but the mesh has {}",
             prt.vertices(),
             mesh.positions.len()
         )));
+    }
+    if hits.backfaces == BackFaces::TwoSided && prt.header.backfaces() != BackFaces::TwoSided {
+        return Err(RenderError::new("two-sided shading needs a two-sided bake (the transfer was baked with black back faces)"));
     }
     Ok(())
 }
@@ -80,12 +102,13 @@ pub fn transferred_radiance(prt: &PrtFile, light: &ShCoeffs) -> Result<Vec<f32>>
 /// A glossy PRT image: `kd · (diffuse PRT) + ks · (Phong lobe of exponent `phong` on the
 /// transferred radiance)` (see the module docs); background and back faces black.
 pub fn render_glossy(hits: &HitBuffer, mesh: &Mesh, prt: &PrtFile, light: &ShCoeffs, phong: f64, kd: f32, ks: f32) -> Result<Image> {
-    check_prt(mesh, prt)?;
+    check_prt(mesh, prt, hits)?;
     let lmax = prt.header.lmax as usize;
     let n = prt.n_coeffs();
+    let nv = prt.vertices();
     let c = phong_factors(phong, lmax).map_err(|e| RenderError::new(format!("Phong exponent {phong}: {e}")))?;
     let lp = transferred_radiance(prt, light)?;
-    let diffuse = if kd != 0.0 { Some(vertex_radiance(prt, light)?) } else { None };
+    let diffuse = if kd != 0.0 { Some(vertex_radiance_sides(prt, light)?) } else { None };
     let mut img = Image::new(hits.width, hits.height)?;
     let w = hits.width;
     img.data_mut().par_chunks_mut(3 * w).enumerate().for_each(|(py, row)| {
@@ -93,7 +116,7 @@ pub fn render_glossy(hits: &HitBuffer, mesh: &Mesh, prt: &PrtFile, light: &ShCoe
         let mut blend = vec![0.0f32; n * 3];
         for px in 0..w {
             let k = py * w + px;
-            let Some(h) = hits.hits[k].filter(|h| h.front) else { continue };
+            let Some(h) = hits.hits[k].filter(|h| hits.shades(h)) else { continue };
             let tri = mesh.triangles[h.triangle as usize];
             blend.iter_mut().for_each(|x| *x = 0.0);
             for (j, &vi) in tri.iter().enumerate() {
@@ -123,9 +146,10 @@ pub fn render_glossy(hits: &HitBuffer, mesh: &Mesh, prt: &PrtFile, light: &ShCoe
                 rgb[ch] = ks * out[ch] as f32;
             }
             if let Some(dv) = &diffuse {
+                let base = if !h.front && dv.len() == 6 * nv { nv } else { 0 };
                 for (j, &vi) in tri.iter().enumerate() {
                     for ch in 0..3 {
-                        rgb[ch] += kd * h.bary[j] * dv[vi as usize * 3 + ch];
+                        rgb[ch] += kd * h.bary[j] * dv[(base + vi as usize) * 3 + ch];
                     }
                 }
             }

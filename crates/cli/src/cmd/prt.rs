@@ -1,5 +1,6 @@
 //! `shlight prt`: precomputed radiance transfer — bake, relight, compress, export, info.
 use crate::{usage, bail_usage};
+use crate::cmd::render::BackFacesKind;
 use crate::common::{Outputs, parse_float_list, parse_floats, parse_rotation_spec, read_coeffs, write_output};
 use anyhow::{anyhow, bail, Result};
 use serde_json::json;
@@ -37,14 +38,19 @@ enum Action {
 ///
 /// Diffuse: T_i = (ρ/π) ∫ V(s) max(N·s,0) y_i(s) ds per vertex and albedo channel (unshadowed:
 /// exact, V = 1; shadowed: stratified cosine-weighted rays; interreflected: plus B bounces, each
-/// gathering the previous bounce at the blocked rays' hits, found once). Back-face hits block and
-/// reflect nothing. Glossy: M_ij = ∫ y_i V y_j ds (with interreflected mode, plus the hit points'
-/// diffuse exit radiance). The same inputs and seed give the same file on any thread count.
+/// gathering the previous bounce at the blocked rays' hits, found once). Back faces block either
+/// way; --backfaces two-sided (the default) also bakes each vertex's back side (the hemisphere
+/// about −N) and lets a ray that meets a triangle from behind gather that back side's light
+/// (what the path tracer does; open scanned meshes show their back sides through holes and folds),
+/// black lets back faces reflect nothing (the behaviour before the option; one side stored).
+/// Glossy: M_ij = ∫ y_i V y_j ds (with interreflected mode, plus the hit points' diffuse exit
+/// radiance). The same inputs and seed give the same file on any thread count.
 #[derive(clap::Args)]
 #[command(after_help = "Examples:\n  \
     shlight prt bake bunny.ply --mode shadowed --samples 1024 -o bunny.prt\n  \
     shlight prt bake bunny.ply --mode interreflected --bounces 3 --albedo 0.8,0.7,0.6 -o bunny.prt --glb bunny_prt.glb\n  \
-    shlight prt bake dragon.ply --mode shadowed --glossy --lmax 4 --samples 256 -o dragon.prt")]
+    shlight prt bake dragon.ply --mode shadowed --glossy --lmax 4 --samples 256 -o dragon.prt\n  \
+    shlight prt bake data/meshes/bun_zipper_res4.ply --mode interreflected --backfaces black -o bunny_black.prt")]
 pub struct BakeArgs {
     /// Mesh file (.obj, .ply, .gltf, .glb).
     mesh: PathBuf,
@@ -73,6 +79,10 @@ pub struct BakeArgs {
     /// Seed of the stratified directions.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Back faces: two-sided (each vertex's back side baked too, and gathered where a ray meets a
+    /// triangle from behind) or black (back faces reflect nothing).
+    #[arg(long, value_enum, default_value = "two-sided")]
+    backfaces: BackFacesKind,
     /// Ray-tracing backend: obvhs or embree (default: the fastest compiled in).
     #[arg(long)]
     backend: Option<String>,
@@ -249,6 +259,7 @@ fn run_bake(a: BakeArgs) -> Result<()> {
         seed: a.seed,
         ray_offset: a.offset,
         welded: a.weld,
+        backfaces: a.backfaces.into(),
         ..Default::default()
     };
     let tracer = mesh.tracer(backend).map_err(|e| anyhow!("{}: {e}", a.mesh.display()))?;
@@ -269,10 +280,11 @@ fn run_bake(a: BakeArgs) -> Result<()> {
     if !a.quiet {
         let s = &r.stats;
         eprintln!(
-            "baked {} vertices ({} mode{}, lmax {}, {} channel(s)) with {} ({:.3} s BVH build)",
+            "baked {} vertices ({} mode{}, back faces {}, lmax {}, {} channel(s)) with {} ({:.3} s BVH build)",
             mesh.positions.len(),
             mode.name(),
             if bounces > 0 { format!(", {bounces} bounces") } else { String::new() },
+            opts.backfaces.name(),
             a.lmax,
             r.prt.channels(),
             tracer.name(),
@@ -426,7 +438,7 @@ fn run_info(a: InfoArgs) -> Result<()> {
         "vertices": h.vertices, "triangles": h.triangles, "channels": h.channels, "samples": h.samples,
         "glossy_channels": h.glossy_channels, "glossy_samples": h.glossy_samples, "seed": h.seed,
         "mesh_hash": format!("{:016x}", h.mesh_hash), "sampler": h.sampler, "flags": h.flags,
-        "ray_offset": h.ray_offset, "albedo": h.albedo, "bytes": h.file_bytes(),
+        "ray_offset": h.ray_offset, "albedo": h.albedo, "backfaces": h.backfaces().name(), "bytes": h.file_bytes(),
     });
     write_output(None, format!("{}\n", serde_json::to_string_pretty(&v)?).as_bytes())
 }

@@ -79,6 +79,33 @@ impl From<SamplingKind> for Sampling {
     }
 }
 
+/// What a primary or secondary ray that meets a triangle from behind sees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum BackFacesKind {
+    /// Nothing: back-face hits are black and reflect nothing (closed, oriented meshes).
+    Black,
+    /// The back side, shaded as a front side with the normals flipped (open scanned meshes).
+    TwoSided,
+}
+
+impl From<BackFacesKind> for shlight_transfer::format::BackFaces {
+    fn from(b: BackFacesKind) -> Self {
+        match b {
+            BackFacesKind::Black => shlight_transfer::format::BackFaces::Black,
+            BackFacesKind::TwoSided => shlight_transfer::format::BackFaces::TwoSided,
+        }
+    }
+}
+
+/// Whether the path tracer traces its gathering rays.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum VisibilityKind {
+    /// Rays are traced: shadows and (with --bounces) interreflection.
+    On,
+    /// Direct environment light only, no self-shadowing: what an SH reflection map models.
+    Off,
+}
+
 /// What fills the pixels the mesh does not cover.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum BackgroundKind {
@@ -111,7 +138,10 @@ impl From<BackgroundKind> for job::Background {
 ///
 /// Camera (default): from +z looking toward −z at the centre of the mesh's bounding box, +y up,
 /// 30° vertical field of view, at the nearest distance where the whole box is in view (+5%).
-/// Back faces seen by the camera are black in every mode (PRT knows nothing of the inside).
+/// Back faces (--backfaces, default two-sided; with --prt the transfer's policy): two-sided shades
+/// a triangle met from behind as its front with the normals flipped, in every mode (PRT from the
+/// bake's back-side transfer, the path tracer at every bounce); black draws such pixels black and
+/// lets back faces reflect nothing (the behaviour before the option). Shadows are the same.
 /// PNG output is exposed so the light's mean radiance maps to 0.4 (the same for every mode, so
 /// renders compare) unless --exposure is given; .hdr/.exr/.pfm output is linear radiance.
 #[derive(clap::Args)]
@@ -124,7 +154,9 @@ impl From<BackgroundKind> for job::Background {
     shlight render bunny.ply --light grace_probe.hdr --mode shrm --brdf ggx:alpha=0.2,f0=0.9 -o shrm.png\n  \
     shlight render bunny.ply --light grace_probe.hdr --mode reference --brdf ggx:alpha=0.2,f0=0.9 --bounces 0 --spp 256 -o shrm_truth.exr\n  \
     shlight render bunny.ply --light env.json --mode reference --phong 32 --kd 0.5 --ks 0.5 --bounces 0 -o glossy_truth.exr\n  \
-    shlight render bunny.ply --light grace_probe.hdr --mode shadowed --prt bunny.prt --camera 0,0.1,0.4,0,0.1,0,0,1,0,35 --size 640x480 -o v.png\n\n\
+    shlight render bunny.ply --light grace_probe.hdr --mode shadowed --prt bunny.prt --camera 0,0.1,0.4,0,0.1,0,0,1,0,35 --size 640x480 -o v.png\n  \
+    shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode interreflected --backfaces black -o black_backs.png\n  \
+    shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode reference --visibility off -o unshadowed_truth.exr\n\n\
 --camera eye_x,eye_y,eye_z,target_x,target_y,target_z,up_x,up_y,up_z,fov (vertical, degrees).\n\
 --rotate-light: axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C | quaternion:w,x,y,z | matrix:m00,…,m22\n  \
 (the environment turned by R: a light at d moves to R d).\n\
@@ -195,6 +227,14 @@ pub struct Args {
     /// (band-limited, to compare with PRT exactly) instead of the light itself.
     #[arg(long)]
     light_lmax: Option<usize>,
+    /// Back faces: two-sided (shaded as the front side with the normals flipped) or black.
+    /// Default: the --prt transfer's policy, else two-sided.
+    #[arg(long, value_enum)]
+    backfaces: Option<BackFacesKind>,
+    /// Reference: on (trace shadows and bounces) or off (direct environment light only, no
+    /// self-shadowing: what an SH reflection map models; no --bounces). Default on.
+    #[arg(long, value_enum)]
+    visibility: Option<VisibilityKind>,
     /// Glossy: exponent of the normalized Phong lobe (s+1)/(2π) cos^s (reference: the same lobe
     /// at the primary hits, to compare with glossy PRT).
     #[arg(long)]
@@ -397,6 +437,11 @@ pub fn run(a: Args) -> Result<()> {
         with_shrm: a.shrm.is_some(),
         with_prt: a.prt.is_some(),
         save_prt: a.save_prt.is_some(),
+        backfaces: a.backfaces.map(Into::into),
+        visibility: a.visibility.map(|v| match v {
+            VisibilityKind::On => shlight_render::pathtrace::Visibility::On,
+            VisibilityKind::Off => shlight_render::pathtrace::Visibility::Off,
+        }),
         spelling: Spelling::Cli,
     };
     let brdf = req.check_modes().map_err(|e| usage!("{e}"))?;
@@ -416,6 +461,9 @@ pub fn run(a: Args) -> Result<()> {
         (None, Some(p)) => Some((read_prt(p)?, p.display().to_string())),
         (None, None) => None,
     };
+    if let Some((p, name)) = &prt_file {
+        req.check_transfer_backfaces(p, name).map_err(|e| usage!("{e}"))?;
+    }
     let weld = a.weld || prt_file.as_ref().is_some_and(|(p, _)| p.header.flags & FLAG_WELDED != 0);
     let t = Instant::now();
     let mesh = Mesh::load(&a.mesh, &LoadOptions { weld }).map_err(|e| anyhow!("{e}"))?;
