@@ -89,7 +89,7 @@ fn notes_for_truncation_grey_and_lmax_option() {
     assert!(stdout(&o).contains("\"name\": \"studio\""));
     // The help shows an example.
     let h = shlight(&["export", "--help"]);
-    assert!(stdout(&h).contains("shlight export probe.json --to threejs"), "{}", stdout(&h));
+    assert!(stdout(&h).contains("shlight export grace.json --to threejs"), "{}", stdout(&h));
 }
 
 #[test]
@@ -132,4 +132,74 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("transfer.json") && stderr(&o).contains("radiance"), "{}", stderr(&o));
     only_files(&d, &["bad.json", "good.json", "two.json", "transfer.json"]);
+}
+
+#[test]
+fn shader_variants_and_unity_frames_through_the_cli() {
+    let d = tmpdir("variants");
+    let c = coeffs(2, 3);
+    let input = write_coeffs(&d, "probe.json", &c);
+    let inp = input.to_str().unwrap();
+    // --name prefixes the identifiers; uniform and pre-scaled variants read back to the coefficients.
+    let o = shlight(&["export", inp, "--to", "hlsl", "--name", "sky", "--coeffs", "uniform", "--prescaled"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("cbuffer SKY_SH") && text.contains("float3 sky_diffuse(float3 n, float3 albedo)") && !text.contains("shlight_"), "{text}");
+    assert!(close(&import(Target::Hlsl, &text).unwrap(), c.as_slice()));
+    let o = shlight(&["export", inp, "--to", "wgsl", "--coeffs", "uniform", "--wgsl-binding", "2,3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("@group(2) @binding(3) var<uniform> SHLIGHT_COEFFS: array<vec4<f32>, 9>;"), "{}", stdout(&o));
+    // Unity: the default is UniGLTF's frame; unitygltf flips x instead of z (indices 3, 4, 7 vs 2, 5, 7).
+    let uni = stdout(&shlight(&["export", inp, "--to", "unity"]));
+    assert_eq!(uni, stdout(&shlight(&["export", inp, "--to", "unity", "--unity-import", "unigltf"])));
+    let ugl = stdout(&shlight(&["export", inp, "--to", "unity", "--unity-import", "unitygltf"]));
+    let sh = |t: &str| -> Vec<f64> {
+        let v: serde_json::Value = serde_json::from_str(t).unwrap();
+        v["sh"][0].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    };
+    let (a, b) = (sh(&uni), sh(&ugl));
+    for i in 0..9 {
+        let flip = if [2, 3, 4, 5].contains(&i) { -1.0 } else { 1.0 };
+        assert!((b[i] - flip * a[i]).abs() < 1e-15, "i {i}: {} vs {}", b[i], a[i]);
+    }
+    assert!(close(&import(Target::Unity, &ugl).unwrap(), c.as_slice()));
+    // The three.js module.
+    let m = stdout(&shlight(&["export", inp, "--to", "threejs-module", "--name", "Studio 1"]));
+    assert!(m.contains("import { LightProbe, SphericalHarmonics3 } from 'three';") && m.contains("lightProbe.name = \"Studio 1\";"), "{m}");
+    assert!(close(&import(Target::ThreeJsModule, &m).unwrap(), c.as_slice()));
+    only_files(&d, &["probe.json"]);
+}
+
+#[test]
+fn unused_or_conflicting_options_are_usage_errors() {
+    let d = tmpdir("usage");
+    let input = write_coeffs(&d, "probe.json", &coeffs(2, 3));
+    let inp = input.to_str().unwrap();
+    let out = d.join("out.txt");
+    let o_s = out.to_str().unwrap();
+    let cases: [(&[&str], &str); 9] = [
+        (&["--to", "glsl", "--unity-import", "unitygltf"], "--unity-import"),
+        (&["--to", "threejs", "--unity-import", "unigltf"], "--unity-import"),
+        (&["--to", "threejs", "--lmax", "2"], "--lmax"),
+        (&["--to", "unity", "--coeffs", "uniform"], "--coeffs"),
+        (&["--to", "gltf", "--prescaled"], "--prescaled"),
+        (&["--to", "glsl", "--coeffs", "uniform", "--wgsl-binding", "0,1"], "--to wgsl"),
+        (&["--to", "wgsl", "--wgsl-binding", "0,1"], "--coeffs uniform"),
+        (&["--to", "wgsl", "--coeffs", "uniform", "--wgsl-binding", "0"], "GROUP,BINDING"),
+        (&["--to", "glsl", "--name", "two words"], "--name"),
+    ];
+    for (args, want) in cases {
+        let mut all = vec!["export", inp, "-o", o_s];
+        all.extend_from_slice(args);
+        let o = shlight(&all);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(want), "{args:?}: {}", stderr(&o));
+    }
+    assert!(shlight(&["export", inp, "--to", "unity", "--unity-import", "babylon"]).status.code() == Some(2));
+    only_files(&d, &["probe.json"]);
+    // --help: every default, an example, and the three.js lat-long orientation.
+    let h = stdout(&shlight(&["export", "--help"]));
+    for want in ["[default: const]", "[default: unigltf]", "[default: 0,0]", "[default: shlight]", "--to threejs-module", "R_y(-90 deg)", "-90 degrees about +y", "UnityGLTF"] {
+        assert!(h.contains(want), "help lacks {want:?}:\n{h}");
+    }
 }
