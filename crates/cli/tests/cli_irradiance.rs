@@ -328,3 +328,32 @@ fn bad_input_is_reported_and_writes_nothing() {
         assert_eq!(files(&d), ["corrupt.hdr", "irr.json", "ok.pfm"], "{args:?} left files behind");
     }
 }
+
+/// `--map … -o x.png` takes the image options (exposure, tone map) of `reconstruct`: the PNG,
+/// read back (sRGB decoded), is the linear map times 2^exposure, clamped, to 8-bit precision (exposure −4 keeps the peak, ≈ 8.5, below 1); at
+/// exposure 0 a bright map gets a note with the exposure that fits; the options without an image
+/// output are a usage error.
+#[test]
+fn irradiance_png_takes_exposure_and_tone_map() {
+    let d = tmpdir("irr-png");
+    let env = d.join("env.json");
+    ok(&shlight(&["light", "add", "--lmax", "2", "--directional", "0,1,0,8,6,4", "-o", s(&env)]));
+    let (pfm_out, png) = (d.join("irr.pfm"), d.join("irr.png"));
+    ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "-o", s(&pfm_out)]));
+    let o = ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "--exposure", "-4", "-o", s(&png)])).clone();
+    assert!(stderr(&o).contains("wrote") && !stderr(&o).contains("clip"), "{}", stderr(&o));
+    let (lin, img) = (read_image(&pfm_out).unwrap(), read_image(&png).unwrap());
+    let mut worst = 0.0f32;
+    for (a, b) in lin.data().iter().zip(img.data()) {
+        let want = (a * 0.0625).clamp(0.0, 1.0);
+        worst = worst.max((want - b).abs() / want.max(0.05));
+    }
+    assert!(worst < 0.03, "PNG vs linear map × 2^-4: worst relative difference {worst}");
+    // At exposure 0 most of it clips: the note names the exposure that maps the peak to 1.
+    let peak = lin.data().iter().cloned().fold(0.0f32, f32::max);
+    let o = ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "-o", s(&png)])).clone();
+    let want = format!("--exposure {:.2}", -(peak as f64).log2());
+    assert!(stderr(&o).contains("clip to white") && stderr(&o).contains(&want), "{} (want {want})", stderr(&o));
+    let o = shlight(&["irradiance", s(&env), "--exposure", "-3"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

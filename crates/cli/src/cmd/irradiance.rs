@@ -1,11 +1,12 @@
 //! `shlight irradiance`: irradiance environment maps (Ramamoorthi & Hanrahan 2001) from a map or
 //! from radiance coefficients, the brute-force reference, and the comparison of the two.
 use crate::{usage, bail_usage};
-use crate::common::{Outputs, read_coeffs, write_output};
+use crate::cmd::reconstruct::{self, ImageOutput};
+use crate::common::{read_coeffs, write_output};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::json;
 use shlight_maps::brute_force::{diffuse_convolution, reference_map, MapTexels, TexelSet};
-use shlight_maps::io::{output_format, WriteOptions};
+use shlight_maps::io::output_format;
 use shlight_maps::{project, EnvMap, Layout, ProjectOptions};
 use shlight_sh::coeffs_file::CoeffsFile;
 use shlight_sh::irradiance::{irradiance_coeffs, quadratic_form, relative_error, ErrorStats, LUMINANCE};
@@ -24,6 +25,7 @@ use std::path::{Path, PathBuf};
     shlight irradiance grace_probe.hdr -o grace_irr.json\n  \
     shlight irradiance env.json --lmax 4 -o irr4.json\n  \
     shlight irradiance grace_probe.hdr --map latlong --size 256x128 -o grace_irr.hdr\n  \
+    shlight irradiance grace_probe.hdr --map latlong --size 256x128 --exposure -3 --tonemap aces -o grace_irr.png\n  \
     shlight irradiance grace_probe.hdr --reference --size 128x64 -o grace_ref.exr\n  \
     shlight irradiance grace_probe.hdr --compare\n\n\
 Errors (--compare): of the luminance (Rec. 709) at each normal of the grid (--map/--size, default\n\
@@ -64,6 +66,8 @@ pub struct Args {
     /// Output file (default: stdout for coefficients and reports; images need a file).
     #[arg(short, long)]
     output: Option<PathBuf>,
+    #[command(flatten)]
+    image: ImageOutput,
 }
 
 fn is_coeffs_file(p: &Path) -> bool {
@@ -115,14 +119,36 @@ fn grid(a: &Args) -> Result<(Layout, usize, usize)> {
     Ok((layout, w, h))
 }
 
-/// Encode a map (every file first, so a failure writes nothing), then write the files.
-fn write_map(map: &EnvMap, path: &Path) -> Result<()> {
-    let files = shlight_maps::load::encode_map(map, path, &WriteOptions::default()).map_err(|e| anyhow!("{e}"))?;
-    let mut out = Outputs::new();
-    for (p, bytes) in &files {
-        out.stage(p, bytes)?;
+/// Write an irradiance map with the image options (every file encoded first, so a failure writes
+/// nothing), say what was written, and warn when a PNG would clip: irradiance is about π times the
+/// radiance, so at exposure 0 most of a probe's irradiance map is above 1.
+fn write_map(map: &EnvMap, path: &Path, image: &ImageOutput, what: &str) -> Result<()> {
+    reconstruct::write_map(map, path, image)?;
+    let (w, h) = map.size();
+    eprintln!("wrote {}: {what}, {} {w}x{h}", path.display(), map.layout());
+    let is_png = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if is_png && image.tonemap.eq_ignore_ascii_case("clamp") {
+        let gain = image.exposure.exp2();
+        let (mut clipped, mut total, mut peak) = (0usize, 0usize, 0.0f32);
+        for img in map.images() {
+            for px in img.data().chunks_exact(3) {
+                let m = px[0].max(px[1]).max(px[2]);
+                peak = peak.max(m);
+                total += 1;
+                clipped += usize::from(m * gain > 1.0);
+            }
+        }
+        if total > 0 && clipped * 10 > total && peak > 0.0 {
+            eprintln!(
+                "shlight: note: {}: {:.0}% of the texels are above 1 at --exposure {} and clip to white; --exposure {:.2} maps the brightest to 1, or use --tonemap reinhard|aces",
+                path.display(),
+                100.0 * clipped as f64 / total as f64,
+                image.exposure,
+                -(peak as f64).log2()
+            );
+        }
     }
-    out.commit()
+    Ok(())
 }
 
 /// The image output path, checked (extension, and a `{face}` pattern for the faces layout).
@@ -156,6 +182,9 @@ pub fn run(a: Args) -> Result<()> {
     // Validate the output and the grid before the expensive work.
     if a.reference || a.map.is_some() {
         image_output(&a)?;
+        a.image.options()?;
+    } else if a.image.exposure != 0.0 || !a.image.tonemap.eq_ignore_ascii_case("clamp") || a.image.half {
+        bail_usage!("--exposure, --tonemap and --half apply to the image outputs only (--map LAYOUT or --reference, with -o IMAGE)");
     }
     if a.reference || a.map.is_some() || a.compare {
         grid(&a)?;
@@ -170,7 +199,7 @@ pub fn run(a: Args) -> Result<()> {
         let map = map.as_ref().expect("checked");
         let set = pack_texels(&a.input, map)?;
         let (out, _, _) = reference_map(&set, layout, w, h).map_err(|e| anyhow!("{e}"))?;
-        return write_map(&out, image_output(&a)?);
+        return write_map(&out, image_output(&a)?, &a.image, "brute-force irradiance");
     }
     let (radiance, source) = input_radiance(&a, a.lmax, map.as_ref())?;
     let irr = irradiance_coeffs(&radiance, a.lmax)?;
@@ -184,7 +213,8 @@ pub fn run(a: Args) -> Result<()> {
         }
         irr.eval_batch(&texels.dirs, &mut e)?;
         texels.fill(&mut out, &e).map_err(|e| anyhow!("{e}"))?;
-        return write_map(&out, image_output(&a)?);
+        let what = format!("irradiance from SH at lmax {}", a.lmax);
+        return write_map(&out, image_output(&a)?, &a.image, &what);
     }
     let mut file = CoeffsFile::new(irr, "irradiance");
     file.source = Some(source);
