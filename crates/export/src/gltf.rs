@@ -133,21 +133,22 @@ pub struct IblDocument {
 pub const MIRRORED_FACE_SOURCE: [usize; 6] = [1, 0, 2, 3, 4, 5];
 
 /// The `irradianceCoefficients` rows Babylon.js lights a glTF mesh with exactly as shlight does:
-/// `row_i = π · (−1)^|m| · s_i · L_i` (`s_i` the x reflection [`reflect_x_sign`]; radiance `L_i` in our basis and
-/// frame, lmax 2, RGB).
+/// `row_i = (−1)^|m| · s_i · Â_l · L_i` (`s_i` the x reflection [`reflect_x_sign`]; radiance
+/// `L_i` in our basis and frame, lmax 2, RGB): the irradiance of the lighting mirrored in x, in
+/// the Condon–Shortley basis.
 ///
-/// Why: Babylon's loader divides the rows by π (`convertIrradianceToLambertianRadiance`) and then
-/// treats them as **radiance** SH in its Condon–Shortley basis (`SphericalPolynomial.FromHarmonics`
-/// multiplies band l by `Â_l` and divides by π), so a row is `π L` in that basis, not `Â_l L`.
-/// Its default scene is left-handed and the loader hangs the glTF nodes under a `__root__` turned
-/// 180° about y and scaled by (1, 1, −1): a glTF normal (x, y, z) becomes (−x, y, z) in the world
-/// where the environment is evaluated, a reflection no `rotation` quaternion can undo. Writing
-/// the lighting mirrored in x cancels it.
+/// Why: Babylon's loader divides the rows by π (`convertIrradianceToLambertianRadiance`) and its
+/// PBR materials (default `brdf.useSphericalHarmonics`) evaluate them with the basis constants
+/// (`preScaledHarmonics`, shader `computeEnvironmentIrradiance`), giving `E/π` — so a row is an
+/// irradiance coefficient. Babylon's default scene is left-handed and the loader hangs the glTF
+/// nodes under a `__root__` turned 180° about y and scaled by (1, 1, −1): a glTF normal (x, y, z)
+/// becomes (−x, y, z) in the world where the environment is evaluated, a reflection that no
+/// `rotation` quaternion can undo. Writing the lighting mirrored in x cancels it.
 pub fn babylon_irradiance_rows(rgb: &ShCoeffs) -> Vec<Vec<f64>> {
     assert!(rgb.lmax() >= 2 && rgb.channels() == 3, "prepared by the caller");
     (0..9)
         .map(|i| {
-            let f = std::f64::consts::PI * condon_shortley_sign(i) * reflect_x_sign(i);
+            let f = condon_shortley_sign(i) * reflect_x_sign(i) * ahat(i);
             rgb.coeff(i).iter().map(|v| num(f * v)).collect()
         })
         .collect()
@@ -187,7 +188,7 @@ pub fn ibl_document(chain: &crate::ibl::Chain, name: &str, stem: &str) -> Result
             obj(vec![(
                 "shlight",
                 obj(vec![
-                    ("irradianceCoefficients", val("pi * L_lm, radiance SH in the Condon-Shortley basis (Babylon.js order l00, l1-1, l10, l11, l2-2, l2-1, l20, l21, l22), lighting mirrored in x")),
+                    ("irradianceCoefficients", val("irradiance E_lm = A_l L_lm (A_0 = pi, A_1 = 2pi/3, A_2 = pi/4) of the lighting mirrored in x, real SH with the Condon-Shortley phase (Babylon.js order l00, l1-1, l10, l11, l2-2, l2-1, l20, l21, l22)")),
                     ("frame", val("the glTF frame mirrored in x (x -> -x), as Babylon.js's default left-handed scene sees glTF content; specular faces: +X/-X exchanged and each face mirrored left-right")),
                     ("specular", val("GGX split-sum prefiltered radiance, mip k at roughness k/(mips-1), alpha = roughness^2, RGBD PNG")),
                 ]),
