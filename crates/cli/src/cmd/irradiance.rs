@@ -5,7 +5,8 @@ use crate::cmd::reconstruct::{self, ImageOutput};
 use crate::common::{read_coeffs, write_output};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::json;
-use shlight_maps::brute_force::{diffuse_convolution, reference_map, MapTexels, TexelSet};
+use shlight_maps::brute_force::{diffuse_convolution, MapTexels, TexelSet, NORMAL_TILE};
+use shlight_transfer::progress::{Progress, TerminalBar};
 use shlight_maps::io::output_format;
 use shlight_maps::{project, EnvMap, Layout, ProjectOptions};
 use shlight_sh::coeffs_file::CoeffsFile;
@@ -198,7 +199,9 @@ pub fn run(a: Args) -> Result<()> {
         let (layout, w, h) = grid(&a)?;
         let map = map.as_ref().expect("checked");
         let set = pack_texels(&a.input, map)?;
-        let (out, _, _) = reference_map(&set, layout, w, h).map_err(|e| anyhow!("{e}"))?;
+        let mut out = EnvMap::blank(layout, w, h).map_err(|e| usage!("--map/--size: {e}"))?;
+        let normals = MapTexels::of(&out);
+        normals.fill(&mut out, &brute_force_irradiance(&set, &normals.dirs)).map_err(|e| anyhow!("{e}"))?;
         return write_map(&out, image_output(&a)?, &a.image, "brute-force irradiance");
     }
     let (radiance, source) = input_radiance(&a, a.lmax, map.as_ref())?;
@@ -230,6 +233,23 @@ pub fn run(a: Args) -> Result<()> {
     write_output(a.output.as_deref(), file.to_json_string().as_bytes())
 }
 
+/// The brute-force irradiance at `normals` (RGB, row-major), in slices of normals so that a bar on
+/// a terminal shows how far the exact sum over every texel has got (it runs for seconds to
+/// minutes: texels × normals).
+fn brute_force_irradiance(set: &TexelSet, normals: &[[f64; 3]]) -> Vec<f64> {
+    // 64 tiles of NORMAL_TILE normals per slice: enough parallel work for each slice.
+    let slice = 64 * NORMAL_TILE;
+    let bar = TerminalBar::new(false);
+    bar.stage("brute force", normals.len() as u64, "normals");
+    let mut e = Vec::with_capacity(normals.len() * 3);
+    for part in normals.chunks(slice) {
+        e.extend(diffuse_convolution(set, part));
+        bar.advance(part.len() as u64);
+    }
+    bar.finish_stage();
+    e
+}
+
 /// Band energies `Σ_m c_lm²` of the luminance of RGB coefficients (or of channel 0).
 fn luminance_band_energy(c: &ShCoeffs, l: usize) -> f64 {
     let mut e = 0.0;
@@ -255,7 +275,7 @@ fn compare(a: &Args, map: &EnvMap) -> Result<()> {
     let set = pack_texels(&a.input, map)?;
     let normals = MapTexels::of(&EnvMap::blank(layout, w, h).map_err(|e| usage!("--map/--size: {e}"))?);
     let t0 = std::time::Instant::now();
-    let reference = diffuse_convolution(&set, &normals.dirs);
+    let reference = brute_force_irradiance(&set, &normals.dirs);
     let t_ref = t0.elapsed().as_secs_f64();
     let radiance = project(map, &ProjectOptions::new(top.max(8))).map_err(|e| anyhow!("{}: {e}", a.input.display()))?;
     let mut rows: Vec<(usize, ErrorStats)> = Vec::new();
