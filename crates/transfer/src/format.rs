@@ -25,10 +25,12 @@
 //!     84 f32[3]   albedo (the constant albedo; unused channels and mesh albedo: 0)
 //!     96 u8[24]   reserved (zero)
 //!    120 u64      payload_hash (FNV-1a 64 of every byte after the header)
-//!    128          diffuse   f32[sides][vertices][channels][n_coeffs]  (sides = 2 with bit 3:
-//!                           the front sides' transfer, then the back sides')
+//!    128          diffuse   f32[vertices][channels][n_coeffs]  (the front sides')
 //!                 normals   f32[vertices][3]          (unit vertex normals used by the bake)
 //!                 glossy    f32[vertices][glossy_channels][n_coeffs][n_coeffs]  (row i, column j)
+//!                 back      f32[vertices][channels][n_coeffs]  (only with flag bit 3: the back
+//!                           sides' transfer, hemisphere about −N; last, so a reader of the
+//!                           blocks above needs no change)
 //! ```
 use crate::error::TransferError;
 
@@ -204,7 +206,9 @@ impl PrtHeader {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PrtFile {
     pub header: PrtHeader,
-    /// `[vertex][channel][coefficient]`.
+    /// `[vertex][channel][coefficient]`; a two-sided file ([`BackFaces::TwoSided`]) holds the
+    /// front sides, then the back sides (`[side][vertex][channel][coefficient]`; on disk the back
+    /// block comes last).
     pub diffuse: Vec<f32>,
     /// `[vertex][xyz]`.
     pub normals: Vec<f32>,
@@ -319,9 +323,11 @@ impl PrtFile {
         let h = &self.header;
         let mut out = vec![0u8; HEADER_BYTES];
         out.reserve(h.file_bytes() - HEADER_BYTES);
-        extend_f32(&mut out, &self.diffuse);
+        let front = self.front_diffuse().len();
+        extend_f32(&mut out, &self.diffuse[..front]);
         extend_f32(&mut out, &self.normals);
         extend_f32(&mut out, &self.glossy);
+        extend_f32(&mut out, &self.diffuse[front..]);
         let mut ph = Fnv1a::default();
         ph.update(&out[HEADER_BYTES..]);
         let b = &mut out[..HEADER_BYTES];
@@ -372,9 +378,12 @@ impl PrtFile {
         }
         let (a, b, c) = h.block_lens();
         let p = &bytes[HEADER_BYTES..];
-        let diffuse = read_f32s(&p[..4 * a]);
-        let normals = read_f32s(&p[4 * a..4 * (a + b)]);
-        let glossy = read_f32s(&p[4 * (a + b)..4 * (a + b + c)]);
+        // The front block first; a two-sided file's back block is the last one.
+        let af = a / h.backfaces().sides();
+        let mut diffuse = read_f32s(&p[..4 * af]);
+        let normals = read_f32s(&p[4 * af..4 * (af + b)]);
+        let glossy = read_f32s(&p[4 * (af + b)..4 * (af + b + c)]);
+        diffuse.extend(read_f32s(&p[4 * (af + b + c)..4 * (a + b + c)]));
         check_finite(&diffuse, "diffuse transfer")?;
         check_finite(&normals, "normals")?;
         check_finite(&glossy, "glossy transfer")?;
