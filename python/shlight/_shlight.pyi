@@ -117,7 +117,16 @@ def convert_map(
 def load_coeffs(path: _Path) -> Tuple[_F64, Dict[str, Any]]: ...
 def save_coeffs(path: _Path, coeffs: _ArrayLike, quantity: str = "radiance", source: Optional[str] = None, **extra: Any) -> None: ...
 def export(
-    coeffs: _ArrayLike, target: str, quantity: str = "radiance", lmax: Optional[int] = None, name: Optional[str] = None, source: Optional[str] = None
+    coeffs: _ArrayLike,
+    target: str,
+    quantity: str = "radiance",
+    lmax: Optional[int] = None,
+    name: Optional[str] = None,
+    source: Optional[str] = None,
+    storage: Optional[str] = None,
+    prescaled: bool = False,
+    wgsl_binding: Optional[Tuple[int, int]] = None,
+    unity_import: Optional[str] = None,
 ) -> Tuple[str, List[str]]: ...
 def import_export(text: str, target: str) -> _F64: ...
 
