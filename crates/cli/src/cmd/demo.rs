@@ -18,7 +18,7 @@ use shlight_maps::{project, EnvMap, Image, Layout, ProjectOptions};
 use shlight_render::compare::{auto_range, compare, heat_map, percent_label, CompareStats, Mask};
 use shlight_render::environment::Environment;
 use shlight_render::figures::{auto_exposure, diffuse_reference, diffuse_sh};
-use shlight_render::mesh::{trace_primary, Scene, VertexAlbedo};
+use shlight_render::mesh::{trace_primary_with, BackFaces, Scene, VertexAlbedo};
 use shlight_render::pathtrace::{path_trace, PathOptions, Sampling};
 use shlight_render::perspective::PerspectiveCamera;
 use shlight_render::prt::{render_diffuse, render_glossy};
@@ -389,7 +389,7 @@ pub fn run(a: Args) -> Result<()> {
     d.time(&format!("read the bunny ({} vertices) and build the {} BVH", scene.mesh.positions.len(), scene.tracer.name()), secs(t));
     let cam = PerspectiveCamera::framing(&scene.mesh.bounds(), s.render, s.render).map_err(|e| anyhow!("{e}"))?;
     let t = Instant::now();
-    let hits = trace_primary(&scene, &cam);
+    let hits = trace_primary_with(&scene, &cam, BackFaces::TwoSided);
     d.time(&format!("primary rays ({}², {} hit the bunny)", s.render, hits.covered()), secs(t));
     let cov = Mask::Coverage(hits.coverage());
     let albedo = VertexAlbedo::Constant([s.albedo; 3]);
@@ -430,6 +430,7 @@ pub fn run(a: Args) -> Result<()> {
         samples: s.samples,
         albedo: Albedo::Constant(vec![s.albedo]),
         seed: 1,
+        backfaces: BackFaces::TwoSided,
         ..Default::default()
     };
     let t = Instant::now();
