@@ -9,8 +9,8 @@
 //! | `threejs` | `LightProbe.toJSON()` object (`SphericalHarmonics3`, 9 × RGB) | radiance `L_i` | none (three's basis and frame are ours) |
 //! | `threejs-module` | an ES module: `new LightProbe(new SphericalHarmonics3().fromArray([...]))` | radiance `L_i` | none |
 //! | `gltf` | `EXT_lights_image_based` light, `irradianceCoefficients` (9 × RGB) | irradiance `E_i = Â_l L_i` | Condon–Shortley sign `(−1)^|m|`; frame unchanged |
-//! | `unity` | `SphericalHarmonicsL2` `sh[rgb, 9]` + the 7 `unity_SH*` shader constants | `ShadeSH9 = E/π`: `s_i = Â_l/π · K_i · L_i` | z flipped (left-handed): `(−1)^(l+m)` |
-//! | `glsl`, `hlsl`, `wgsl` | a self-contained snippet: `shlight_radiance`, `shlight_irradiance`, `shlight_diffuse` | radiance embedded, `Â_l` in code | none (our frame) |
+//! | `unity` | `SphericalHarmonicsL2` `sh[rgb, 9]` + the 7 `unity_SH*` shader constants | `ShadeSH9 = E/π`: `s_i = Â_l/π · K_i · L_i` | left-handed: z flipped `(−1)^(l+m)` (UniGLTF, default) or x flipped (UnityGLTF, VGltf) |
+//! | `glsl`, `hlsl`, `wgsl` | a self-contained snippet: `P_radiance`, `P_irradiance`, `P_diffuse` (prefix `P` from the name) | radiance (constant or uniform), `Â_l` in code; or pre-scaled `Â_l/π · K_i · L_i` | none (our frame) |
 //!
 //! Every factor is stated in `docs/formats.md` ("Engine exports") and tested by a round trip:
 //! each target has an importer ([`import`]) that parses the exported text back into radiance

@@ -1,15 +1,26 @@
 //! GLSL, HLSL and WGSL snippets that evaluate the lighting on the GPU.
 //!
-//! Each snippet is self-contained: the radiance coefficients (our basis and frame, RGB) as a
-//! constant array, a straight-line basis function generated for the file's `lmax` (≤ 4), and
+//! Each snippet is self-contained: the coefficients (RGB) as a constant array or a uniform
+//! ([`Storage`]), a straight-line basis function generated for the file's `lmax` (≤ 4), and, with
+//! `P` the prefix ([`ShaderOptions::name`], default `shlight`; constants use it upper-cased):
 //!
-//! * `shlight_radiance(dir)` = `L(dir) = Σ L_i y_i(dir)`;
-//! * `shlight_irradiance(n)` = `E(n) = Σ Â_l L_i y_i(n)` (`Â = π, 2π/3, π/4, 0, −π/24`; the zero
+//! * `P_radiance(dir)` = `L(dir) = Σ L_i y_i(dir)`;
+//! * `P_irradiance(n)` = `E(n) = Σ Â_l L_i y_i(n)` (`Â = π, 2π/3, π/4, 0, −π/24`; the zero
 //!   band is left out);
-//! * `shlight_diffuse(n, albedo)` = `albedo · E(n) / π`, the exit radiance of a Lambertian surface.
+//! * `P_diffuse(n, albedo)` = `albedo · E(n) / π`, the exit radiance of a Lambertian surface.
+//!
+//! Every global identifier carries the prefix (`P_basis`, `P_LMAX`, `P_COEFFS`, HLSL's cbuffer
+//! `P_SH`), so snippets of different names can be concatenated into one shader. **Pre-scaled**
+//! snippets ([`ShaderOptions::prescaled`]) hold `s_i = Â_l/π · K_i · L_i` in `P_PRESCALED_COEFFS`
+//! with `y_i = K_i p_i` and `p_i` integer polynomials ([`integer_polynomial`]), so that
+//! `E/π = Σ s_i p_i(n)` (Filament cmgen's `--sh-shader` form); they have `P_irradiance` and
+//! `P_diffuse` only (with `Â_l` folded in, radiance is gone). **Uniform** snippets declare the
+//! array for the application to fill and list this probe's values in a comment (read back by
+//! [`read_snippet`]).
 //!
 //! Directions are in our world frame (right-handed, +y up, −z forward), so three.js and glTF
-//! world vectors go in as they are; from Unity's left-handed world pass `(x, y, −z)`.
+//! world vectors go in as they are; from Unity's left-handed world pass `(x, y, −z)` (a scene
+//! imported by UniGLTF) or `(−x, y, z)` (UnityGLTF, VGltf).
 //!
 //! **The basis code.** `y_l^{±m} = N_lm · Q_lm(z) · (C_m | S_m)(x, y)` with `C_m + i S_m = (x+iy)^m`
 //! (so `C_1 = x`, `S_1 = y`, `C_m = x C_{m−1} − y S_{m−1}`, `S_m = x S_{m−1} + y C_{m−1}`),
