@@ -14,7 +14,7 @@
 //! |---|---|---|
 //! | `lambert[:albedo=ρ]` (ρ ≥ 0, default 1) | `ρ/π · max(N·ω_i, 0)` | normal |
 //! | `phong:s=S[,cosine=0/1]` (S ≥ 0) | `(S+1)/(2π) · max(ω_i·R, 0)^S`, times `max(N·ω_i, 0)` with `cosine=1` | reflection |
-//! | `blinn:s=S` (S ≥ 0) | `(S+8)/(8π) · max(N·H, 0)^S · max(N·ω_i, 0)` | reflection |
+//! | `blinn:s=S` (S ≥ 0) | `(S+8)/(8π) · max(N·H, 0)^S · max(N·ω_i, 0)` | reflection-normal |
 //! | `ggx:alpha=A[,f0=F]` (A > 0, 0 ≤ F ≤ 1, default 0.04) | `D(H) G1(ω_i) G1(V) F(V·H) / (4 N·V)` | reflection |
 //! | `beckmann:alpha=A[,f0=F]` | the same with Beckmann's D and G1 | reflection |
 //! | `table:file=PATH` | `f(θ_i, θ_o, Δφ) · max(N·ω_i, 0)` from a file ([`crate::table`]) | reflection |
@@ -231,7 +231,11 @@ impl Brdf {
                 };
                 (Model::Phong { s, cosine }, Frame::Reflection)
             }
-            "blinn" => (Model::Blinn { s: exponent(spec)? }, Frame::Reflection),
+            // Blinn–Phong defaults to the reflection-normal frame: indexed by R with the normal
+            // as view coordinate, its view series has no grazing point singularity and meets the
+            // default target at P_B ≤ 16 (docs/glossy.md, "Default accuracy"); in the reflection
+            // frame it misses the largest-error target by 1.5–3×.
+            "blinn" => (Model::Blinn { s: exponent(spec)? }, Frame::ReflectionNormal),
             "ggx" | "beckmann" => {
                 let alpha = parse_num(spec, "alpha", need("alpha")?)?;
                 if alpha <= 0.0 {

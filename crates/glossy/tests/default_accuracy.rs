@@ -59,6 +59,52 @@ fn default_orders_meet_the_per_direction_targets_against_brute_force() {
 }
 
 #[test]
+fn blinn_phong_at_the_default_orders_meets_the_per_pair_targets() {
+    // Blinn–Phong s = 32 in its default frame (reflection-normal) at 600 (R, V) pairs: R on a
+    // Fibonacci spiral, V uniform over the sphere about R (μ_o = R·V uniform: a sphere image's
+    // pixel measure), N = (R + V)/|R + V|; the same brute force over the probe's texels.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes/probulator_grace_latlong.hdr");
+    let map = shlight_maps::load::load_map(&path, None).unwrap();
+    let env = Environment::from_envmap(&map);
+    let brdf = Brdf::parse("blinn:s=32").unwrap();
+    assert_eq!(brdf.frame(), shlight_glossy::brdf::Frame::ReflectionNormal);
+    let mut rng = shlight_sh::rng::Rng::new(77);
+    let pairs: Vec<([f64; 3], [f64; 3])> = fibonacci_directions(600)
+        .into_iter()
+        .map(|r| {
+            let (_, _, x, y) = shlight_glossy::shrm::axis_frame(r);
+            let mu = 2.0 * rng.next_f64() - 1.0;
+            let ph = 2.0 * std::f64::consts::PI * rng.next_f64();
+            let st = (1.0 - mu * mu).max(0.0).sqrt();
+            let (a, b) = (st * ph.cos(), st * ph.sin());
+            let v: [f64; 3] = std::array::from_fn(|i| a * x[i] + b * y[i] + mu * r[i]);
+            let h: [f64; 3] = std::array::from_fn(|i| r[i] + v[i]);
+            let l = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+            (h.map(|c| c / l), v)
+        })
+        .collect();
+    let light = project(&map, &ProjectOptions::new(lighting_lmax_for(&brdf).unwrap().max(32))).unwrap();
+    let c = choose_orders(&brdf, DEFAULT_EPSILON, None, None, None, &Spectrum::of(&light), DEFAULT_MAX_BYTES).unwrap();
+    assert!(c.meets_target, "{c:?}");
+    let co = coefficients(&brdf, c.lmax, c.view_lmax).unwrap();
+    let m = build(&light, &brdf, &co, c.lmax, c.view_lmax, c.size).unwrap();
+    let want: Vec<f64> = brute_force_many(&brdf, &env, &pairs).iter().map(|v| lum(v)).collect();
+    let peak = want.iter().fold(0.0f64, |a, b| a.max(*b));
+    let (mut mean, mut max) = (0.0, 0.0f64);
+    let mut o = [0.0; 3];
+    for ((n, v), w) in pairs.iter().zip(&want) {
+        m.shade_into(*n, *v, &mut o);
+        let d = (lum(&o) - w).abs();
+        mean += d / w.max(RELATIVE_FLOOR * peak);
+        max = max.max(d);
+    }
+    mean /= pairs.len() as f64;
+    eprintln!("blinn:s=32: P_L {} P_B {} grid {} estimate {:?}; measured mean {mean:.4}, max {:.4} of the peak", c.lmax, c.view_lmax, c.size, c.directional, max / peak);
+    assert!(mean <= DEFAULT_EPSILON, "mean relative error {mean} ({c:?})");
+    assert!(max <= PEAK_FRACTION * DEFAULT_EPSILON * peak, "max error {} of the peak ({c:?})", max / peak);
+}
+
+#[test]
 fn the_old_energy_orders_are_too_low_per_direction() {
     // At the order where the energy (RMS) criterion alone stops (ε_rms = 0.02), Phong s = 128
     // misses the per-direction targets on this probe: the dark directions ring. The

@@ -281,9 +281,19 @@ pub fn plan_shrm_build_timed(opts: &ShrmBuildOptions, light: ShrmLight, name: &s
             choice.estimate.total(),
             choice.estimate.truncation,
             choice.estimate.interpolation,
-            if choice.reliable { "" } else { " (a lower bound: the view degrees beyond the probe still hold energy)" }
+            if choice.reliable { "" } else { " (a lower bound: the view degrees beyond 16 still hold energy)" }
         ),
     )];
+    if choice.meets_target && !choice.reliable && !given.iter().any(|g| *g) {
+        messages.push(ShrmMessage::new(
+            Level::Warning,
+            format!(
+                "the estimates meet {} {} up to view degree 16, but the degrees above it still hold energy for this BRDF: the measured error can be larger (docs/glossy.md, \"Default accuracy\")",
+                sp.option("epsilon"),
+                opts.epsilon
+            ),
+        ));
+    }
     if !choice.meets_target {
         if given.iter().any(|g| *g) {
             messages.push(ShrmMessage::new(

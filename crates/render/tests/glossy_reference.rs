@@ -19,6 +19,7 @@ use shlight_render::perspective::PerspectiveCamera;
 use shlight_render::prt::render_glossy;
 use shlight_sh::ShCoeffs;
 use shlight_transfer::progress::Silent;
+use shlight_transfer::bake::Sampler;
 use shlight_transfer::{bake, Albedo, BakeOptions, Mode};
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -358,7 +359,11 @@ fn shrm_of_a_sphere_and_the_bunny_matches_direct_environment_light() {
     let scenes = [("sphere", sphere()), ("bunny", bunny("bun_zipper_res4.ply"))];
     // ggx:alpha=0.2,f0=0.9 (the CLI's example) is measured by measure_shrm_of_ggx_0_2 (its map
     // takes ~25 s to build); see docs/glossy.md, "Glossy ground truth".
-    for spec in ["phong:s=32", "ggx:alpha=0.3,f0=0.9"] {
+    // Every BRDF family at the default orders. Beckmann in the default reflection frame misses
+    // 2 % on the sphere (2.45 %: its view degrees above 16, docs/glossy.md; measured by
+    // measure_shrm_of_beckmann); in the reflection-normal frame (no grazing singularity) it
+    // meets it.
+    for spec in ["phong:s=32", "blinn:s=32", "ggx:alpha=0.3,f0=0.9", "beckmann:alpha=0.3,f0=0.9,frame=reflection-normal"] {
         for ((name, _), (e, n)) in scenes.iter().zip(shrm_errors(&scenes, 24, spec, 4096)) {
             // The noise adds to the measured error: keep it well under the 2 % being measured.
             assert!(n < 0.0075, "{name} {spec}: the reference is too noisy ({n}) to measure 2%");
@@ -384,7 +389,20 @@ fn sky() -> ShCoeffs {
 }
 
 fn glossy_prt_error(s: &Scene, size: usize, mode: Mode, bounces: usize, lmax: usize, phong: f64, kd: f32, ks: f32, samples: usize, spp: usize) -> (f64, f64) {
+    let light = match std::env::var("SHLIGHT_TEST_GRACE") {
+        // The measurements of docs/glossy.md under a high-contrast light (see measure_* below).
+        Ok(_) => grace_facing().coeffs(lmax).unwrap(),
+        Err(_) => sky().with_lmax(lmax).unwrap(),
+    };
+    glossy_prt_error_with(s, size, mode, bounces, &light, phong, kd, ks, Sampler::Stratified, samples, spp)
+}
+
+/// [`glossy_prt_error`] under `light` (its lmax is the bake's), with the bake's direction set
+/// `sampler` (`samples` rays per vertex for [`Sampler::Stratified`]).
+#[allow(clippy::too_many_arguments)]
+fn glossy_prt_error_with(s: &Scene, size: usize, mode: Mode, bounces: usize, light: &ShCoeffs, phong: f64, kd: f32, ks: f32, sampler: Sampler, samples: usize, spp: usize) -> (f64, f64) {
     let albedo = 0.8f32;
+    let lmax = light.lmax();
     let o = BakeOptions {
         lmax,
         mode,
@@ -393,14 +411,11 @@ fn glossy_prt_error(s: &Scene, size: usize, mode: Mode, bounces: usize, lmax: us
         glossy: true,
         glossy_samples: Some(samples),
         albedo: Albedo::Constant(vec![albedo]),
+        sampler,
         ..Default::default()
     };
     let prt = bake(&s.mesh, s.tracer.as_ref(), &o, &Silent).unwrap().prt;
-    let light = match std::env::var("SHLIGHT_TEST_GRACE") {
-        // The measurements of docs/glossy.md under a high-contrast light (see measure_* below).
-        Ok(_) => grace_facing().coeffs(lmax).unwrap(),
-        Err(_) => sky().with_lmax(lmax).unwrap(),
-    };
+    let light = light.clone();
     let hb = primary(s, size, size);
     let img = render_glossy(&hb, &s.mesh, &prt, &light, phong, kd, ks).unwrap();
     let env = Environment::Sh(light);
@@ -434,6 +449,30 @@ fn glossy_prt_matches_the_path_tracer_with_the_same_lobes() {
 // (the SHRM one needs no variable).
 
 #[test]
+fn glossy_prt_of_a_phong_lobe_under_the_grace_probe() {
+    // The high-contrast case: Phong alone (the dim reflected pixels carry the relative error)
+    // under the Grace probe band-limited to the bake's lmax 6. The bake's stratified Monte Carlo
+    // noise in the matrices (9 % at 512 rays per vertex, measure_glossy_prt_under_the_grace_probe)
+    // is replaced by one deterministic Gauss–Legendre × uniform product rule at every vertex
+    // (BakeOptions::sampler, weights summing to 4π): exact for the band-limited integrand
+    // y_i y_j (degree 12) where nothing is shadowed, and a fine quadrature of the shadow edges
+    // elsewhere. The path tracer (independent: its own sampling, the SH light evaluated per ray)
+    // sees the same band-limited light.
+    let s = torus(96, 48);
+    let light = grace_facing().coeffs(6).unwrap();
+    let rule = shlight_sh::quadrature::SphereQuadrature::product(GRACE_RULE.0, GRACE_RULE.1);
+    let (e, n) = glossy_prt_error_with(&s, 32, Mode::Shadowed, 0, &light, 8.0, 0.0, 1.0, Sampler::Rule(rule), 0, 4096);
+    assert!(n < 0.01 && e < 0.03, "Phong 8 alone, shadowed, under the Grace probe: {e} (noise {n})");
+    let rule = shlight_sh::quadrature::SphereQuadrature::product(GRACE_RULE.0, GRACE_RULE.1);
+    let (e, n) = glossy_prt_error_with(&s, 32, Mode::Interreflected, 1, &light, 8.0, 0.0, 1.0, Sampler::Rule(rule), 0, 4096);
+    assert!(n < 0.01 && e < 0.03, "Phong 8 alone, interreflected, under the Grace probe: {e} (noise {n})");
+}
+
+/// The bake's rule for glossy_prt_of_a_phong_lobe_under_the_grace_probe: Gauss–Legendre nodes in
+/// cos θ × uniform azimuths.
+const GRACE_RULE: (usize, usize) = (32, 64);
+
+#[test]
 #[ignore]
 fn measure_glossy_prt_under_the_grace_probe() {
     if std::env::var("SHLIGHT_TEST_GRACE").is_err() {
@@ -453,4 +492,13 @@ fn measure_glossy_prt_under_the_grace_probe() {
 fn measure_shrm_of_ggx_0_2() {
     let scenes = [("sphere", sphere()), ("bunny", bunny("bun_zipper_res4.ply"))];
     shrm_errors(&scenes, 24, "ggx:alpha=0.2,f0=0.9", 4096);
+}
+
+#[test]
+#[ignore]
+fn measure_shrm_of_beckmann() {
+    let scenes = [("sphere", sphere()), ("bunny", bunny("bun_zipper_res4.ply"))];
+    for spec in ["beckmann:alpha=0.3,f0=0.9", "beckmann:alpha=0.3,f0=0.9,frame=reflection-normal", "beckmann:alpha=0.5,f0=0.9"] {
+        shrm_errors(&scenes, 24, spec, 4096);
+    }
 }

@@ -76,11 +76,15 @@ struct BuildArgs {
     /// axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C | quaternion:w,x,y,z | matrix:m00,…,m22.
     #[arg(long, allow_hyphen_values = true)]
     rotate: Option<String>,
-    /// Target of the automatic choice, per direction: over the map's axes (uniformly over the
-    /// sphere, luminance), the mean relative error |error| / max(value, 0.1 % of the peak) is at
+    /// Target of the automatic choice, per direction: over (axis, view) pairs (axes uniformly
+    /// over the sphere, views uniformly in the map's view coordinate, as a sphere image's
+    /// pixels; luminance), the mean relative error |error| / max(value, 0.1 % of the peak) is at
     /// most EPSILON and the largest error at most EPSILON/3 of the map's peak, as estimated from
-    /// this lighting's coefficients; P_B is chosen for a relative RMS error of 2·EPSILON/3. The
-    /// estimate averages a view-dependent BRDF over views, so view truncation is not in it.
+    /// this lighting's coefficients and the BRDF's up to view degree 16 (the lighting and the
+    /// view truncation and the grid's interpolation), and the relative RMS error at most
+    /// 2·EPSILON/3. View degrees above 16 are not in the estimate: GGX, Beckmann and Blinn–Phong
+    /// in the reflection frame still miss the target by that (measured: docs/glossy.md,
+    /// "Default accuracy"; the build then warns).
     #[arg(long, default_value_t = shlight_glossy::brdf_sh::DEFAULT_EPSILON)]
     epsilon: f64,
     /// Storage budget of an automatically chosen map, in MiB (when ε cannot be met within it,
