@@ -27,7 +27,8 @@
 //! * [`environment`]: the light, a map or SH coefficients, rotated;
 //! * [`prt`]: diffuse and glossy PRT from a `.prt` bake, interpolated per pixel;
 //! * [`pathtrace`]: the seeded Monte Carlo path tracer the PRT modes are checked against;
-//! * [`compare`]: relative-error statistics and heat maps with a colour bar ([`font`] labels it).
+//! * [`compare`]: relative-error statistics and heat maps with a colour bar ([`font`] labels it);
+//! * [`plot`]: report plots (line and bar charts) as SVG, drawn with `plotters`.
 //!
 //! ## Jobs: what the CLI and the Python package run
 //! * [`job`]: a render of `shlight render` / `shlight.render` from its parsed options and read
@@ -46,6 +47,7 @@ pub mod font;
 pub mod mesh;
 pub mod pathtrace;
 pub mod perspective;
+pub mod plot;
 pub mod prt;
 
 // The jobs both front ends run.
