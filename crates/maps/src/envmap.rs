@@ -251,17 +251,35 @@ impl EnvMap {
                     *wo = wt;
                 }
             }
-            Layout::Angular | Layout::MirrorBall => {
-                disc_row_weights(self.layout, w, y, weights);
-                for x in 0..w {
-                    dirs[x] = if weights[x] > 0.0 { self.texel_dir(img, x, y) } else { [0.0, 0.0, 1.0] };
+            Layout::Angular | Layout::MirrorBall => disc_row_geometry(self.layout, w, y, dirs, weights),
+            Layout::Faces => {
+                cube_row_weights(self.n, y, weights);
+                let face = CubeFace::ALL[img];
+                let t = cube_centre(self.n, y);
+                for (x, d) in dirs.iter_mut().enumerate() {
+                    *d = cube_dir(face, cube_centre(self.n, x), t, false);
                 }
             }
-            Layout::Faces | Layout::VCross | Layout::HCross => {
-                for x in 0..w {
-                    let wt = self.texel_solid_angle(img, x, y);
-                    weights[x] = wt;
-                    dirs[x] = if wt > 0.0 { self.texel_dir(img, x, y) } else { [0.0, 0.0, 1.0] };
+            Layout::VCross | Layout::HCross => {
+                let n = self.n;
+                let (block_row, b) = (y / n, y % n);
+                let mut face_weights = vec![0.0; n];
+                cube_row_weights(n, b, &mut face_weights);
+                let t = cube_centre(n, b);
+                for col in 0..w / n {
+                    let (d, wo) = (&mut dirs[col * n..(col + 1) * n], &mut weights[col * n..(col + 1) * n]);
+                    match self.slot_at(col, block_row) {
+                        Some(sl) => {
+                            wo.copy_from_slice(&face_weights);
+                            for (a, da) in d.iter_mut().enumerate() {
+                                *da = cube_dir(sl.face, cube_centre(n, a), t, sl.rotated_180);
+                            }
+                        }
+                        None => {
+                            wo.fill(0.0);
+                            d.fill([0.0, 0.0, 1.0]);
+                        }
+                    }
                 }
             }
         }
@@ -406,6 +424,7 @@ fn disc_texel_weight(layout: Layout, w: usize, y: usize, x: usize) -> f64 {
 /// its square ∩ disc, plus the slivers of the non-member texels that give theirs to it (see
 /// [`disc_receiver`]); non-members get 0. The weights sum to exactly the disc's 4π, and only
 /// texels whose centre is on the sphere's image carry weight.
+#[cfg(test)]
 fn disc_row_weights(layout: Layout, w: usize, y: usize, out: &mut [f64]) {
     for (x, o) in out.iter_mut().enumerate() {
         *o = if disc_member(w, y, x) { disc_area(layout, w, y, x) } else { 0.0 };
@@ -420,6 +439,293 @@ fn disc_row_weights(layout: Layout, w: usize, y: usize, out: &mut [f64]) {
             debug_assert!(ri.abs_diff(i) <= REACH && rj.abs_diff(j) <= REACH);
             if ri == y {
                 out[rj] += disc_area(layout, w, i, j);
+            }
+        }
+    }
+}
+
+/// Face-local coordinate (s or t, in [−1, 1]) of the centre of texel `k` of an `n`-texel side.
+#[inline]
+fn cube_centre(n: usize, k: usize) -> f64 {
+    2.0 * (k as f64 + 0.5) / n as f64 - 1.0
+}
+
+/// The unit direction of face-local `(s, t)` on `face` (turned by 180° in a cross slot that is).
+/// `|face.dir(s, t)|² = 1 + s² + t²` for every face: one square root.
+#[inline]
+fn cube_dir(face: CubeFace, s: f64, t: f64, rotated_180: bool) -> [f64; 3] {
+    let (fs, ft) = if rotated_180 { (-s, -t) } else { (s, t) };
+    let d = face.dir(fs, ft);
+    let inv = 1.0 / (1.0 + s * s + t * t).sqrt();
+    [d[0] * inv, d[1] * inv, d[2] * inv]
+}
+
+/// Exact solid angles of row `b` of an `n×n` cube face (the same for every face), `n` values.
+///
+/// [`sa::cube_texel`] is `A(s1,t1) − A(s0,t1) − A(s1,t0) + A(s0,t0)` with
+/// `A(s,t) = atan2(s t, √(1+s²+t²))`: four arc tangents a texel. Along a row `t0, t1` are fixed,
+/// so it is `D(s1) − D(s0)` with `D(s) = A(s,t1) − A(s,t0)` at the row's `n + 1` column edges,
+/// and `atan a − atan b = atan((a−b)/(1+ab))` makes `D` one arc tangent:
+/// `D(s) = atan2(s (t1 r0 − t0 r1), r0 r1 + s² t0 t1)`, `r_i = √(1+s²+t_i²)`, whose second
+/// argument is positive (`r0 r1 ≥ 1+s² > s² |t0 t1|`). One arc tangent a texel instead of four,
+/// and no cancellation of O(1) terms into an O(h²) result.
+fn cube_row_weights(n: usize, b: usize, out: &mut [f64]) {
+    let h = 2.0 / n as f64;
+    let t0 = b as f64 * h - 1.0;
+    let t1 = t0 + h;
+    let d = |k: usize| {
+        let s = k as f64 * h - 1.0;
+        let (r0, r1) = ((1.0 + s * s + t0 * t0).sqrt(), (1.0 + s * s + t1 * t1).sqrt());
+        let (num, den) = (s * (t1 * r0 - t0 * r1), r0 * r1 + s * s * t0 * t1);
+        if n >= 16 {
+            atan_small(num / den)
+        } else {
+            num.atan2(den)
+        }
+    };
+    // D is odd in s and edge n−k is at −s_k: half the arc tangents (edge n/2 of an even n is
+    // s = 0, D = 0).
+    let first_half: Vec<f64> = (0..=n / 2).map(d).collect();
+    let edge = |k: usize| if 2 * k <= n { first_half[k] } else { -first_half[n - k] };
+    let mut left = edge(0);
+    for (a, o) in out[..n].iter_mut().enumerate() {
+        let right = edge(a + 1);
+        *o = right - left;
+        left = right;
+    }
+}
+
+/// `atan z` for `|z| ≤ 1/8` by its series `Σ (−1)^k z^(2k+1)/(2k+1)` to k = 10 (the next term
+/// is below 1e-19 of z). `D(s)` of [`cube_row_weights`] is at most the row's height `2/n` in
+/// size (it is the solid angle of a strip of that height and width ≤ 1 seen at distance ≥ 1),
+/// so for `n ≥ 16` its arc tangent is always in range.
+#[inline(always)]
+fn atan_small(z: f64) -> f64 {
+    let z2 = z * z;
+    let mut p = 0.0;
+    for k in (0..=10).rev() {
+        let c = if k % 2 == 0 { 1.0 } else { -1.0 } / (2 * k + 1) as f64;
+        p = p * z2 + c;
+    }
+    z * p
+}
+
+/// Terms of the power series below: the next is under 1e-19 of the first on the unit disc.
+const DISC_SERIES_TERMS: usize = 17;
+
+/// `π^p / q!` in f64 (for the series coefficients).
+fn pi_pow_over_factorial(p: i32, q: u32) -> f64 {
+    let mut v = PI.powi(p);
+    for k in 2..=q {
+        v /= k as f64;
+    }
+    v
+}
+
+/// The angular map's direction at `(u, v)` (r = √(u²+v²) ≤ 1, θ = π r) without a square root
+/// or a sine: `(u · sin(πr)/r, v · sin(πr)/r, cos(πr))`, both even functions of r and so power
+/// series in `ρ = r²`: `sin(πr)/r = Σ (−1)^k π^(2k+1) ρ^k / (2k+1)!`,
+/// `cos(πr) = Σ (−1)^k π^(2k) ρ^k / (2k)!` (17 terms: the next is below 1e-19 at ρ = 1).
+struct AngularDirSeries {
+    sinc: [f64; DISC_SERIES_TERMS],
+    cos: [f64; DISC_SERIES_TERMS],
+}
+
+impl AngularDirSeries {
+    /// The coefficients, computed once.
+    fn get() -> &'static Self {
+        static SERIES: std::sync::OnceLock<AngularDirSeries> = std::sync::OnceLock::new();
+        SERIES.get_or_init(Self::new)
+    }
+    fn new() -> Self {
+        let sign = |k: usize| if k % 2 == 0 { 1.0 } else { -1.0 };
+        AngularDirSeries {
+            sinc: std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32 + 1, 2 * k as u32 + 1)),
+            cos: std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32, 2 * k as u32)),
+        }
+    }
+    #[inline]
+    fn dir(&self, u: f64, v: f64) -> [f64; 3] {
+        let rho = u * u + v * v;
+        let (mut s, mut c) = (0.0, 0.0);
+        for k in (0..DISC_SERIES_TERMS).rev() {
+            s = s * rho + self.sinc[k];
+            c = c * rho + self.cos[k];
+        }
+        [u * s, v * s, c]
+    }
+}
+
+/// The solid angle of a texel of an angular map that lies wholly inside the disc, exactly
+/// (to rounding) and without [`sa::angular_rect`]'s 16 sines: the Jacobian `π sin(πr)/r` is
+/// `Σ_k c_k ρ^k`, `c_k = (−1)^k π^(2k+2)/(2k+1)!`, `ρ = u² + v²`, and
+/// `∫∫ (u²+v²)^k = Σ_m C(k,m) U_m V_(k−m)` with the moments `U_m = ∫ u^(2m) du`,
+/// `V_n = ∫ v^(2n) dv` over the texel's sides. So the solid angle is `Σ_m U_m b_m` with
+/// `b_m = Σ_n c_(m+n) C(m+n, m) V_n` fixed along a row ([`AngularRow::new`]).
+struct AngularRow {
+    /// `b_m / (2m+1)`: the column sum is `Σ_m b'_m (u1^(2m+1) − u0^(2m+1))`.
+    b: [f64; DISC_SERIES_TERMS],
+}
+
+impl AngularRow {
+    fn new(v0: f64, v1: f64) -> Self {
+        const K: usize = DISC_SERIES_TERMS;
+        static JACOBIAN: std::sync::OnceLock<[f64; K]> = std::sync::OnceLock::new();
+        let c = JACOBIAN.get_or_init(|| {
+            let sign = |k: usize| if k % 2 == 0 { 1.0 } else { -1.0 };
+            std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32 + 2, 2 * k as u32 + 1))
+        });
+        // V_n = (v1^(2n+1) − v0^(2n+1)) / (2n+1).
+        let mut vn = [0.0; K];
+        let (mut p0, mut p1) = (v0, v1);
+        for (n, o) in vn.iter_mut().enumerate() {
+            *o = (p1 - p0) / (2 * n + 1) as f64;
+            p0 *= v0 * v0;
+            p1 *= v1 * v1;
+        }
+        let mut b = [0.0; K];
+        for (m, bm) in b.iter_mut().enumerate() {
+            let mut binom = 1.0; // C(m+n, m), n = 0
+            let mut s = 0.0;
+            for n in 0..K - m {
+                s += c[m + n] * binom * vn[n];
+                binom = binom * (m + n + 1) as f64 / (n + 1) as f64;
+            }
+            *bm = s / (2 * m + 1) as f64;
+        }
+        AngularRow { b }
+    }
+    #[inline]
+    fn texel(&self, u0: f64, u1: f64) -> f64 {
+        let (q0, q1) = (u0 * u0, u1 * u1);
+        let (mut p0, mut p1) = (u0, u1);
+        let mut s = 0.0;
+        for bm in &self.b {
+            s += bm * (p1 - p0);
+            p0 *= q0;
+            p1 *= q1;
+        }
+        s
+    }
+}
+
+/// Whether the CPU has AVX2 and FMA (looked up once).
+#[cfg(target_arch = "x86_64")]
+fn has_avx2_fma() -> bool {
+    static HAS: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *HAS.get_or_init(|| std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"))
+}
+
+/// The series solid angle and direction of every texel of an angular-map row (texels outside
+/// the disc or cut by the rim get values their caller replaces).
+#[inline(always)]
+fn angular_row_series(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
+    let series = AngularDirSeries::get();
+    for (x, (wo, d)) in weights.iter_mut().zip(dirs.iter_mut()).enumerate() {
+        let u0 = u_edge0 + x as f64 * du;
+        *wo = row.texel(u0, u0 + du);
+        *d = series.dir((x as f64 + 0.5 - half) / half, v);
+    }
+}
+
+/// [`angular_row_series`] compiled for AVX2 and FMA (the series' multiply-adds, four texels at
+/// a time).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn angular_row_series_avx2(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
+    angular_row_series(row, u_edge0, du, half, v, weights, dirs)
+}
+
+/// The columns of row `i` of a `w×w` disc map that may be slivers ([`disc_sliver`]): those
+/// whose centre is outside the disc (|u_c| beyond the row's chord) but within half a texel of
+/// the disc's extent over the row's height, with a column of margin each way (the exact test
+/// decides). One or two ranges of columns, a few texels each except near the poles of the disc.
+fn sliver_candidates(w: usize, i: usize) -> Vec<std::ops::RangeInclusive<usize>> {
+    let half = w as f64 / 2.0;
+    let h = 1.0 / half;
+    let (v1, v0) = (1.0 - i as f64 * h, 1.0 - (i + 1) as f64 * h);
+    let vc = 0.5 * (v0 + v1);
+    let nv = if v0 > 0.0 { v0 } else if v1 < 0.0 { -v1 } else { 0.0 };
+    if nv >= 1.0 {
+        return Vec::new();
+    }
+    let u_overlap = (1.0 - nv * nv).sqrt() + 0.5 * h;
+    let u_member = if vc * vc < 1.0 { (1.0 - vc * vc).sqrt() } else { 0.0 };
+    // Column of centre u_c: j = u_c·half + half − 0.5.
+    let col = |u: f64| u * half + half - 0.5;
+    let lo = (col(u_member).floor() - 1.0).max(0.0) as usize;
+    let hi = ((col(u_overlap).ceil() + 1.0) as usize).min(w - 1);
+    if lo > hi {
+        return Vec::new();
+    }
+    // Mirrored on the left: columns w−1−hi ..= w−1−lo.
+    let (llo, lhi) = (w - 1 - hi, w - 1 - lo);
+    if lhi + 1 >= lo {
+        vec![llo.min(lo)..=hi.max(lhi)]
+    } else {
+        vec![llo..=lhi, lo..=hi]
+    }
+}
+
+/// Directions and solid angles of row `y` of a `w×w` disc map (as [`disc_row_weights`] and
+/// [`EnvMap::texel_dir`] give them, to rounding), without their per-texel transcendentals:
+/// texels wholly inside the disc take [`AngularRow`] (angular) or `4 du dv` (mirror ball, an
+/// equal-area map), the few cut by the rim the exact [`disc_area`]; slivers are looked for only
+/// near the rim ([`sliver_candidates`]); directions come from [`AngularDirSeries`] (angular) or
+/// `(u s, v s, 1 − 2ρ)`, `s = 2√(1−ρ)` (mirror ball).
+fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [[f64; 3]], weights: &mut [f64]) {
+    let half = w as f64 / 2.0;
+    let (u_edge0, _, v0, v1) = sa::disc_texel_rect(w, y, 0);
+    let du = 2.0 / w as f64;
+    let fv = v0.abs().max(v1.abs());
+    let v = (half - y as f64 - 0.5) / half;
+    // Every texel of the row first, branch-free (so that the loops vectorize and the texels'
+    // series interleave), then the texels outside the disc and those the rim cuts are fixed.
+    if layout == Layout::Angular {
+        let row = AngularRow::new(v0, v1);
+        #[cfg(target_arch = "x86_64")]
+        if has_avx2_fma() {
+            // SAFETY: the CPU has AVX2 and FMA (checked at run time).
+            unsafe { angular_row_series_avx2(&row, u_edge0, du, half, v, weights, dirs) };
+        } else {
+            angular_row_series(&row, u_edge0, du, half, v, weights, dirs);
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        angular_row_series(&row, u_edge0, du, half, v, weights, dirs);
+    } else {
+        for (x, (wo, d)) in weights.iter_mut().zip(dirs.iter_mut()).enumerate() {
+            let u0 = u_edge0 + x as f64 * du;
+            *wo = 4.0 * ((u0 + du) - u0) * (v1 - v0);
+            let u = (x as f64 + 0.5 - half) / half;
+            let r2 = u * u + v * v;
+            let s = 2.0 * (1.0 - r2).max(0.0).sqrt();
+            *d = [u * s, v * s, 1.0 - 2.0 * r2];
+        }
+    }
+    for x in 0..w {
+        if !disc_member(w, y, x) {
+            weights[x] = 0.0;
+            dirs[x] = [0.0, 0.0, 1.0];
+            continue;
+        }
+        let u0 = u_edge0 + x as f64 * du;
+        let fu = u0.abs().max((u0 + du).abs());
+        if fu * fu + fv * fv > 1.0 {
+            weights[x] = disc_area(layout, w, y, x);
+        }
+    }
+    // Slivers of the rows within reach give their pieces to receivers in this row.
+    let (lo, hi) = (y.saturating_sub(REACH), (y + REACH).min(w - 1));
+    for i in lo..=hi {
+        for range in sliver_candidates(w, i) {
+            for j in range {
+                if !disc_sliver(w, i, j) {
+                    continue;
+                }
+                let (ri, rj) = disc_receiver(w, i, j);
+                if ri == y {
+                    weights[rj] += disc_area(layout, w, i, j);
+                }
             }
         }
     }
@@ -463,6 +769,51 @@ mod tests {
                     eprintln!("{} {size}: relative error of Σ Δω = {rel:.2e}", m.layout());
                 }
                 assert!(rel < tol, "{} at {size}: {s} (rel {rel:e})", m.layout());
+            }
+        }
+    }
+
+    #[test]
+    fn fast_row_geometry_equals_the_per_texel_formulas() {
+        // row_geometry's row-wise paths (one arc tangent a cube texel, the angular map's series,
+        // slivers searched near the rim only) against the per-texel definitions
+        // (texel_solid_angle: four arc tangents a cube texel, a 4×4 Gauss–Legendre rule or the
+        // ray integral a disc texel; texel_dir: sin_cos), every texel, odd and even sizes.
+        for size in [1, 2, 3, 5, 8, 16, 33, 64, 101, 256] {
+            for m in maps(size) {
+                let mut worst = (0.0f64, 0.0f64);
+                for (k, im) in m.images().iter().enumerate() {
+                    let w = im.width();
+                    let (mut d, mut wt) = (vec![[0.0; 3]; w], vec![0.0; w]);
+                    let mut disc = vec![0.0; w];
+                    for y in 0..im.height() {
+                        m.row_geometry(k, y, &mut d, &mut wt);
+                        if matches!(m.layout(), Layout::Angular | Layout::MirrorBall) {
+                            disc_row_weights(m.layout(), w, y, &mut disc);
+                        }
+                        for x in 0..w {
+                            let want = m.texel_solid_angle(k, x, y);
+                            assert_eq!(wt[x] > 0.0, want > 0.0, "{} {size} ({x},{y})", m.layout());
+                            if matches!(m.layout(), Layout::Angular | Layout::MirrorBall) {
+                                assert!((disc[x] - want).abs() <= 1e-15 * want.max(1e-300) + 1e-300 || disc[x] == want);
+                            }
+                            if want > 0.0 {
+                                worst.0 = worst.0.max((wt[x] - want).abs() / want);
+                                let e = m.texel_dir(k, x, y);
+                                worst.1 = worst.1.max((0..3).map(|c| (d[x][c] - e[c]).abs()).fold(0.0, f64::max));
+                            }
+                        }
+                    }
+                }
+                // Solid angles to 1e-9 relative (the cube's old four-term form loses ~eps/h² to
+                // cancellation; the disc's 4×4 Gauss rule is good to ~1e-13, except on the few
+                // huge texels of tiny maps: 5e-8 at 3×3, where the series is the exact one),
+                // directions to 1e-14.
+                let tol = if size < 16 { 1e-7 } else { 1e-9 };
+                if size >= 100 {
+                    eprintln!("{} {size}: weights {:.1e}, directions {:.1e}", m.layout(), worst.0, worst.1);
+                }
+                assert!(worst.0 < tol && worst.1 < 1e-14, "{} at {size}: weights {:.1e}, directions {:.1e}", m.layout(), worst.0, worst.1);
             }
         }
     }

@@ -160,14 +160,7 @@ fn project_per_texel(map: &EnvMap, opts: &ProjectOptions) -> Vec<f64> {
                     return;
                 }
                 eval_basis_batch_serial(lmax, &cdirs[..k], &mut ybuf[..k * n]).expect("lmax checked");
-                for (t, rgb) in crgb[..k].iter().enumerate() {
-                    let yrow = &ybuf[t * n..(t + 1) * n];
-                    for (a, y) in acc.chunks_exact_mut(3).zip(yrow) {
-                        a[0] += y * rgb[0];
-                        a[1] += y * rgb[1];
-                        a[2] += y * rgb[2];
-                    }
-                }
+                accumulate(n, &ybuf[..k * n], &crgb[..k], acc);
             };
             for &(img, y) in rows {
                 let im = &map.images()[img];
@@ -210,6 +203,42 @@ fn project_per_texel(map: &EnvMap, opts: &ProjectOptions) -> Vec<f64> {
         })
         .collect();
     sum_in_order(partials, 3 * n)
+}
+
+/// `acc[i][c] += Σ_t y[t][i] · rgb[t][c]` (acc and y laid out `[i][c]`, `[t][i]`), with the
+/// sizes of lmax 0…4 (1, 4, 9, 16, 25 coefficients) as constants so that the accumulators stay
+/// in registers across the chunk; the same sums in the same order as the generic loop.
+fn accumulate(n: usize, y: &[f64], rgb: &[[f64; 3]], acc: &mut [f64]) {
+    match n {
+        1 => accumulate_n::<1>(y, rgb, acc),
+        4 => accumulate_n::<4>(y, rgb, acc),
+        9 => accumulate_n::<9>(y, rgb, acc),
+        16 => accumulate_n::<16>(y, rgb, acc),
+        25 => accumulate_n::<25>(y, rgb, acc),
+        _ => {
+            for (t, c) in rgb.iter().enumerate() {
+                for (a, yv) in acc.chunks_exact_mut(3).zip(&y[t * n..(t + 1) * n]) {
+                    a[0] += yv * c[0];
+                    a[1] += yv * c[1];
+                    a[2] += yv * c[2];
+                }
+            }
+        }
+    }
+}
+
+#[inline(always)]
+fn accumulate_n<const N: usize>(y: &[f64], rgb: &[[f64; 3]], acc: &mut [f64]) {
+    let acc: &mut [[f64; 3]; N] = acc.as_chunks_mut::<3>().0.try_into().expect("3 N accumulators");
+    let mut local = *acc;
+    for (yt, c) in y.as_chunks::<N>().0.iter().zip(rgb) {
+        for i in 0..N {
+            local[i][0] += yt[i] * c[0];
+            local[i][1] += yt[i] * c[1];
+            local[i][2] += yt[i] * c[2];
+        }
+    }
+    *acc = local;
 }
 
 /// Lanes of the vectorized row dot products (16 texels × 3 channels: a multiple of 3 so lane l
