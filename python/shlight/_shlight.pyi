@@ -180,6 +180,7 @@ class BakeOptions:
         seed: int = 1,
         offset: Optional[float] = None,
         backend: Optional[str] = None,
+        backfaces: str = "two-sided",
     ) -> BakeOptions: ...
     @property
     def lmax(self) -> int: ...
@@ -201,6 +202,8 @@ class BakeOptions:
     def offset(self) -> Optional[float]: ...
     @property
     def backend(self) -> str: ...
+    @property
+    def backfaces(self) -> str: ...
 
 @final
 class Transfer:
@@ -234,6 +237,10 @@ class Transfer:
     def mesh_hash(self) -> int: ...
     @property
     def diffuse(self) -> _F32: ...
+    @property
+    def back_diffuse(self) -> Optional[_F32]: ...
+    @property
+    def backfaces(self) -> str: ...
     @property
     def normals(self) -> _F32: ...
     @property
@@ -395,6 +402,8 @@ def render(
     return_info: Literal[False] = False,
     progress: _Progress = None,
     threads: Optional[int] = None,
+    backfaces: Optional[str] = None,
+    visibility: Optional[str] = None,
 ) -> _F32: ...
 @overload
 def render(
@@ -427,6 +436,8 @@ def render(
     return_info: Literal[True],
     progress: _Progress = None,
     threads: Optional[int] = None,
+    backfaces: Optional[str] = None,
+    visibility: Optional[str] = None,
 ) -> Tuple[_F32, Dict[str, Any]]: ...
 def compare(
     image: _F32, reference: _F32, *, mask: Optional[Union[str, _Path, npt.NDArray[np.bool_]]] = None, range: Optional[float] = None

@@ -20,7 +20,9 @@ use std::path::PathBuf;
 /// there). albedo: one value (grey) or three (RGB) in [0, 1]; None takes the mesh's vertex
 /// colours when it has them, else 1. offset: ray origin offset in model units (default 1e-5 of
 /// the model's size). backend: "embree" | "obvhs" (default: the fastest compiled in; the same
-/// backend and seed give the same bytes on any thread count and any split).
+/// backend and seed give the same bytes on any thread count and any split). backfaces:
+/// "two-sided" (default: each vertex's back side baked too and gathered where a ray meets a
+/// triangle from behind) | "black" (back faces reflect nothing), as `--backfaces`.
 #[pyclass(module = "shlight._shlight", frozen, from_py_object)]
 #[derive(Clone)]
 pub struct BakeOptions {
@@ -44,6 +46,8 @@ pub struct BakeOptions {
     offset: Option<f32>,
     #[pyo3(get)]
     backend: String,
+    #[pyo3(get)]
+    backfaces: String,
 }
 
 impl BakeOptions {
@@ -65,6 +69,7 @@ impl BakeOptions {
             seed: self.seed,
             ray_offset: self.offset,
             welded: mesh.welded,
+            backfaces: self.backfaces.parse().expect("checked in new"),
             ..Default::default()
         }
     }
@@ -76,7 +81,7 @@ impl BakeOptions {
 #[pymethods]
 impl BakeOptions {
     #[new]
-    #[pyo3(signature = (lmax=4, mode="shadowed", samples=256, bounces=None, glossy=false, glossy_samples=None, albedo=None, seed=1, offset=None, backend=None))]
+    #[pyo3(signature = (lmax=4, mode="shadowed", samples=256, bounces=None, glossy=false, glossy_samples=None, albedo=None, seed=1, offset=None, backend=None, backfaces="two-sided"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         lmax: usize,
@@ -89,7 +94,9 @@ impl BakeOptions {
         seed: u64,
         offset: Option<f32>,
         backend: Option<&str>,
+        backfaces: &str,
     ) -> PyResult<Self> {
+        let bf: shlight_transfer::format::BackFaces = backfaces.parse().map_err(|e: String| PyValueError::new_err(format!("backfaces: {e}")))?;
         let m: Mode = mode.parse().map_err(|e: String| PyValueError::new_err(format!("mode: {e}")))?;
         let bounces = match (m, bounces) {
             (Mode::Interreflected, b) => b.unwrap_or(3),
@@ -107,7 +114,7 @@ impl BakeOptions {
             }
         };
         let b = backend_from(backend)?;
-        let o = BakeOptions { lmax, mode: m.name().to_string(), samples, bounces, glossy, glossy_samples, albedo, seed, offset, backend: b.name().to_string() };
+        let o = BakeOptions { lmax, mode: m.name().to_string(), samples, bounces, glossy, glossy_samples, albedo, seed, offset, backend: b.name().to_string(), backfaces: bf.name().to_string() };
         // Check everything the library checks, against a stand-in one-triangle mesh.
         let probe = shlight_geometry::Mesh::from_triangles(vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], vec![[0, 1, 2]]).map_err(value_error)?;
         let probe = Mesh::new(probe, false, None);
@@ -134,6 +141,7 @@ impl BakeOptions {
         kw.set_item("seed", o.seed)?;
         kw.set_item("offset", o.offset)?;
         kw.set_item("backend", &o.backend)?;
+        kw.set_item("backfaces", &o.backfaces)?;
         let rebuild = py.import("shlight._shlight")?.getattr("_bake_options_from_kwargs")?;
         Ok((rebuild, (kw,)))
     }
@@ -150,7 +158,7 @@ impl BakeOptions {
         };
         let offset = self.offset.map(|x| format!("{x:?}")).unwrap_or_else(|| "None".into());
         format!(
-            "BakeOptions(lmax={}, mode='{}', samples={}, bounces={}, glossy={}, glossy_samples={}, albedo={albedo}, seed={}, offset={offset}, backend='{}')",
+            "BakeOptions(lmax={}, mode='{}', samples={}, bounces={}, glossy={}, glossy_samples={}, albedo={albedo}, seed={}, offset={offset}, backend='{}', backfaces='{}')",
             self.lmax,
             self.mode,
             self.samples,
@@ -158,7 +166,8 @@ impl BakeOptions {
             if self.glossy { "True" } else { "False" },
             opt(&self.glossy_samples),
             self.seed,
-            self.backend
+            self.backend,
+            self.backfaces
         )
     }
 
@@ -173,8 +182,8 @@ impl BakeOptions {
         match other.cast::<BakeOptions>() {
             Ok(o) => {
                 let o = o.get();
-                (self.lmax, &self.mode, self.samples, self.bounces, self.glossy, self.glossy_samples, &self.albedo, self.seed, self.offset, &self.backend)
-                    == (o.lmax, &o.mode, o.samples, o.bounces, o.glossy, o.glossy_samples, &o.albedo, o.seed, o.offset, &o.backend)
+                (self.lmax, &self.mode, self.samples, self.bounces, self.glossy, self.glossy_samples, &self.albedo, self.seed, self.offset, &self.backend, &self.backfaces)
+                    == (o.lmax, &o.mode, o.samples, o.bounces, o.glossy, o.glossy_samples, &o.albedo, o.seed, o.offset, &o.backend, &o.backfaces)
             }
             Err(_) => false,
         }
@@ -276,12 +285,30 @@ impl Transfer {
     fn mesh_hash(&self) -> u64 {
         self.prt.header.mesh_hash
     }
-    /// Diffuse transfer, float32 (V, channels, (lmax+1)**2), read-only view.
+    /// Diffuse transfer of the vertices' front sides, float32 (V, channels, (lmax+1)**2),
+    /// read-only view.
     #[getter]
     fn diffuse<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         let p = &slf.get().prt;
         let h = &p.header;
-        view(slf, &p.diffuse, &[h.vertices as usize, h.channels as usize, h.n_coeffs()])
+        view(slf, p.front_diffuse(), &[h.vertices as usize, h.channels as usize, h.n_coeffs()])
+    }
+    /// The back sides' diffuse transfer (hemisphere about −N), float32 (V, channels,
+    /// (lmax+1)**2), read-only view; None unless baked with backfaces='two-sided'.
+    #[getter]
+    fn back_diffuse<'py>(slf: &Bound<'py, Self>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let p = &slf.get().prt;
+        let h = &p.header;
+        if h.backfaces() != shlight_transfer::format::BackFaces::TwoSided {
+            return Ok(None);
+        }
+        view(slf, &p.diffuse[p.front_diffuse().len()..], &[h.vertices as usize, h.channels as usize, h.n_coeffs()]).map(Some)
+    }
+    /// The back-face policy the transfer was baked with: 'two-sided' or 'black' (files written
+    /// before the policy read as 'black').
+    #[getter]
+    fn backfaces(&self) -> &'static str {
+        self.prt.header.backfaces().name()
     }
     /// The unit vertex normals the bake used, float32 (V, 3), read-only view.
     #[getter]
@@ -389,7 +416,8 @@ fn _bake_diffuse_range<'py>(
 }
 
 /// Combine diffuse parts (bytes, any order) into the total diffuse transfer, float32
-/// (V, channels, n); for shlight.distributed.
+/// (V, channels, n), or (2V, channels, n) for a two-sided bake (front sides, then back); for
+/// shlight.distributed.
 #[pyfunction]
 #[pyo3(signature = (mesh, options, parts, *, threads=None, progress=None))]
 fn _bake_combine<'py>(
@@ -415,8 +443,8 @@ fn _bake_combine<'py>(
         let (total, _) = shlight_transfer::combine_diffuse(&m.inner, &ro, parts, ticker, &mut BakeStats::default())?;
         Ok(total)
     })?;
-    let (nv, n) = (m.inner.positions.len(), (ro.lmax + 1) * (ro.lmax + 1));
-    let channels = total.len() / (nv * n);
+    let (nv, n) = (ro.backfaces.sides() * m.inner.positions.len(), (ro.lmax + 1) * (ro.lmax + 1));
+    let channels = total.len() / (nv * n).max(1);
     arrays::to_numpy_f32(py, total, &[nv, channels, n])
 }
 

@@ -191,7 +191,12 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
 /// Rotation or a spec string (the environment turned by R: a light at d moves to R d).
 /// background: "env" (the environment itself), "sh" (its SH reconstruction at the lmax that
 /// lights the mesh) or "black". albedo: None (the mesh's vertex colours, else 1), one value or
-/// (r, g, b) in [0, 1]. Back faces seen by the camera are black in every mode.
+/// (r, g, b) in [0, 1]. backfaces: None (a given transfer's policy, else "two-sided"),
+/// "two-sided" (a triangle met from behind shaded as its front with the normals flipped, in
+/// every mode) or "black" (such pixels black, back faces reflect nothing); a value that
+/// differs from prt='s policy is a ValueError. visibility (mode "reference"): None or "on"
+/// (shadows and bounces traced), "off" (direct environment light only, no self-shadowing: what
+/// an SH reflection map models; no bounces).
 ///
 /// The GIL is released; progress(stage, done, total) reports the bake and the path tracer;
 /// Ctrl-C stops both promptly (KeyboardInterrupt). return_info=True returns (image, info) with
@@ -200,7 +205,7 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
 /// light_lmax, transfer (the Transfer baked on the fly, or None), shrm (the Shrm built on the
 /// fly, or None), path_stats (pixels, paths, rays, seconds of mode "reference", else None).
 #[pyfunction]
-#[pyo3(signature = (mesh, light, mode, *, size=None, camera=None, rotate_light=None, background="env", lmax=None, samples=None, bounces=None, albedo=None, seed=1, spp=None, sampling=None, light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None, backend=None, weld=false, layout=None, sanitize=false, return_info=false, progress=None, threads=None))]
+#[pyo3(signature = (mesh, light, mode, *, size=None, camera=None, rotate_light=None, background="env", lmax=None, samples=None, bounces=None, albedo=None, seed=1, spp=None, sampling=None, light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None, backend=None, weld=false, layout=None, sanitize=false, return_info=false, progress=None, threads=None, backfaces=None, visibility=None))]
 #[allow(clippy::too_many_arguments)]
 fn render<'py>(
     py: Python<'py>,
@@ -232,6 +237,8 @@ fn render<'py>(
     return_info: bool,
     progress: Option<&Bound<'py, PyAny>>,
     threads: Option<usize>,
+    backfaces: Option<&str>,
+    visibility: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
     // Everything that needs no file first, in the CLI's order and with its words.
     let (w, h) = match size {
@@ -267,8 +274,8 @@ fn render<'py>(
         with_shrm: shrm.is_some(),
         with_prt: prt.is_some(),
         save_prt: false,
-        backfaces: None,
-        visibility: None,
+        backfaces: backfaces.map(shlight_render::job::parse_backfaces).transpose().map_err(value_error)?,
+        visibility: visibility.map(shlight_render::job::parse_visibility).transpose().map_err(value_error)?,
         spelling: Spelling::Python,
     };
     let brdf = req.check_modes().map_err(value_error)?;
@@ -294,6 +301,9 @@ fn render<'py>(
             Err(_) => return Err(PyTypeError::new_err(format!("prt: expected a Transfer or the path of a .prt file, got a {}", arrays::describe(p)))),
         },
     };
+    if let Some(p) = &prt_file {
+        req.check_transfer_backfaces(p, &prt_name).map_err(value_error)?;
+    }
     let prt_welded = prt_file.as_ref().is_some_and(|p| p.header.flags & FLAG_WELDED != 0);
     let mesh_obj: Bound<'py, Mesh> = match mesh.cast::<Mesh>() {
         Ok(m) => {
