@@ -422,9 +422,9 @@ fn prescaled_lmax2_is_the_polynomial_form_of_unity_and_cmgen() {
     let sq = f64::sqrt;
     let k = [1.0 / (2.0 * sq(PI)), 1.0 / sq(3.0 * PI), sq(15.0) / (8.0 * sq(PI)), sq(5.0) / (16.0 * sq(PI)), sq(15.0) / (16.0 * sq(PI))];
     let f = [k[0], k[1], k[1], k[1], k[2], k[2], k[3], k[2], k[4]];
-    for i in 0..9 {
+    for (i, fi) in f.iter().enumerate() {
         for ch in 0..3 {
-            assert!((s.values[i][ch] - f[i] * c.get(i, ch)).abs() < 1e-15, "i {i}");
+            assert!((s.values[i][ch] - fi * c.get(i, ch)).abs() < 1e-15, "i {i}");
         }
     }
     for want in ["b[6] = (-1.0e0 + z2 * 3.0e0);", "b[4] = 5.0e-1 * s2;", "b[8] = 1.0e0 * c2;", "b[7] = 1.0e0 * z * c1;"] {
@@ -530,16 +530,22 @@ fn check_compiles(t: Target, tool_name: &str) {
     let broken = good.replacen("b[3] = ", "b[3] = undefined_symbol + ", 1);
     assert!(validate(t, &wrap(t, &broken, false), &dir, "broken").is_err(), "{tool_name} accepted a broken {t} snippet");
     let es_variants: &[bool] = if t == Target::Glsl { &[false, true] } else { &[false] };
+    // Per lmax, one shader holding every variant (each its own prefix, the first the default
+    // one, and for WGSL uniforms its own binding) and using every function of each.
     for lmax in 0..=MAX_SHADER_LMAX {
         let c: ShCoeffs = random_rgb(lmax, 7 + lmax as u64);
+        let (mut snippets, mut body) = (String::new(), Vec::new());
         for (k, o) in variants().into_iter().enumerate() {
-            let p = o.name.clone().unwrap_or("shlight".into());
-            let snippet = export(t, &radiance_file(c.clone()), &ExportOptions { lmax: Some(lmax), ..o.clone() }).unwrap().text;
-            for &es in es_variants {
-                let src = fragment(t, &snippet, &uses(t, &p, o.prescaled), es);
-                if let Err(log) = validate(t, &src, &dir, &format!("l{lmax}v{k}{}", if es { "es" } else { "" })) {
-                    panic!("{tool_name} rejected the {t} snippet (lmax {lmax}, {o:?}, es {es}):\n{log}\n{src}");
-                }
+            let name = if k == 0 { None } else { Some(format!("v{k}")) };
+            let o = ExportOptions { lmax: Some(lmax), name: name.clone(), wgsl_binding: (o.storage == Storage::Uniform && t == Target::Wgsl).then_some((0, k as u32)), ..o };
+            snippets.push_str(&export(t, &radiance_file(c.clone()), &o).unwrap().text);
+            snippets.push('\n');
+            body.push(uses(t, name.as_deref().unwrap_or("shlight"), o.prescaled));
+        }
+        for &es in es_variants {
+            let src = fragment(t, &snippets, &body.join(" + "), es);
+            if let Err(log) = validate(t, &src, &dir, &format!("l{lmax}{}", if es { "es" } else { "" })) {
+                panic!("{tool_name} rejected the {t} snippets (lmax {lmax}, es {es}):\n{log}\n{src}");
             }
         }
     }
