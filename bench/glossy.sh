@@ -20,7 +20,7 @@ target/release/examples/shrm_report errors "$MAP" | tee target/glossy-errors.md
 # One view against the average over 25 views (the error model's measure).
 { target/release/examples/shrm_report views "$MAP" ggx:alpha=0.3,f0=1 24 4
   target/release/examples/shrm_report views "$MAP" ggx:alpha=0.3,f0=1 24 12
-  target/release/examples/shrm_report views "$MAP" blinn:s=32 16 3; } | tee target/glossy-views.md
+  target/release/examples/shrm_report views "$MAP" blinn:s=32,frame=reflection 16 3; } | tee target/glossy-views.md
 B=target/release/shlight
 mkdir -p "$FIG"
 TMP=$(mktemp -d)

@@ -77,7 +77,7 @@ fn errors(path: &str, only: &[String]) {
         ("phong:s=32", vec![4, 8, 12, 16, 24], vec![0]),
         ("phong:s=128", vec![8, 16, 24, 32, 48], vec![0]),
         ("phong:s=32,cosine=1", vec![8, 16, 24], vec![0, 1, 2, 3, 4]),
-        ("blinn:s=32", vec![8, 16, 24], vec![0, 1, 2, 3, 4]),
+        ("blinn:s=32,frame=reflection", vec![8, 16, 24], vec![0, 1, 2, 3, 4]),
         ("ggx:alpha=0.3,f0=0.04", vec![8, 16, 24], vec![0, 1, 2, 3, 4, 6, 8, 12]),
         ("ggx:alpha=0.3,f0=1", vec![8, 16, 24], vec![0, 1, 2, 3, 4, 6, 8, 12]),
         ("ggx:alpha=0.1,f0=0.04", vec![16, 32, 48, 64], vec![0, 1, 2, 3, 4, 6]),
