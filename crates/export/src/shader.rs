@@ -357,7 +357,7 @@ pub fn export(target: Target, rgb: &ShCoeffs, o: &ShaderOptions) -> Result<Strin
             }
             r
         }).collect();
-        let layout = if vec4_array { "r, g, b, 0 per coefficient (16 bytes each)" } else { "r, g, b per coefficient: glUniform3fv(location, n, values)" };
+        let layout = if vec4_array { "r, g, b, 0 per coefficient, 16 bytes each".to_string() } else { format!("r, g, b per coefficient: glUniform3fv(location, {n}, values)") };
         line(&format!("// The application sets {} ({layout}); this probe's {VALUES_MARK}{}:", nm.array, nm.array));
         line(&format!("// [{}]", flat.join(", ")));
         match target {
