@@ -191,13 +191,40 @@ where
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(legend_corner(c))
         .background_style(WHITE.mix(0.85))
         .border_style(RGBColor(180, 180, 180))
         .label_font(("sans-serif", 13))
         .draw()
         .map_err(err)?;
     Ok(())
+}
+
+/// The corner of the plot area the legend covers least data in: points counted in a box of 40 %
+/// × 35 % of the axes at each corner (in axis units, log where the axis is).
+fn legend_corner(c: &LineChart) -> SeriesLabelPosition {
+    let tx = |v: f64| if c.log_x { v.log10() } else { v };
+    let ty = |v: f64| if c.log_y { v.log10() } else { v };
+    let pts: Vec<(f64, f64)> = c.series.iter().flat_map(|s| s.points.iter()).filter(|p| kept(p, c.log_x, c.log_y)).map(|p| (tx(p.0), ty(p.1))).collect();
+    let span = |f: &dyn Fn(&(f64, f64)) -> f64| {
+        let (lo, hi) = pts.iter().map(f).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        (lo, (hi - lo).max(1e-300))
+    };
+    let ((x0, dx), (y0, dy)) = (span(&|p| p.0), span(&|p| p.1));
+    let count = |right: bool, top: bool| {
+        pts.iter()
+            .filter(|p| {
+                let (u, v) = ((p.0 - x0) / dx, (p.1 - y0) / dy);
+                (if right { u >= 0.6 } else { u <= 0.4 }) && (if top { v >= 0.65 } else { v <= 0.35 })
+            })
+            .count()
+    };
+    // Ties keep the conventional upper right first.
+    [(true, true, SeriesLabelPosition::UpperRight), (false, true, SeriesLabelPosition::UpperLeft), (true, false, SeriesLabelPosition::LowerRight), (false, false, SeriesLabelPosition::LowerLeft)]
+        .into_iter()
+        .min_by_key(|(r, t, _)| count(*r, *t))
+        .map(|(_, _, p)| p)
+        .expect("four corners")
 }
 
 /// The bar chart as an SVG document (a linear y axis from 0).
@@ -324,6 +351,19 @@ mod tests {
         assert_eq!(t.len(), want.len(), "{t:?}");
         assert!(t.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-12), "{t:?}");
         assert_eq!(log_ticks(0.5, 2e4), vec![1.0, 10.0, 100.0, 1000.0, 10000.0]);
+    }
+
+    /// Curves falling from the upper left leave the upper right empty: the legend goes there;
+    /// rising curves fill the upper right and send it to the lower right.
+    #[test]
+    fn the_legend_goes_where_the_data_is_not() {
+        let falling = chart(false);
+        assert!(matches!(legend_corner(&falling), SeriesLabelPosition::UpperRight));
+        let mut rising = chart(false);
+        for s in &mut rising.series {
+            s.points.iter_mut().for_each(|p| p.1 = 1.0 - p.1);
+        }
+        assert!(matches!(legend_corner(&rising), SeriesLabelPosition::LowerRight));
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! `shlight demo`: the whole pipeline on the data shipped in the repository, as one static HTML
 //! page of figures with their errors and timings.
+use crate::cmd::demo_plots::PlotInputs;
 use crate::common::Outputs;
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::{json, Value};
@@ -615,7 +616,28 @@ pub fn run(a: Args) -> Result<()> {
     );
     d.sections.push(sec);
 
-    // ---- 7. The interactive viewer -------------------------------------------------------------
+    // ---- 7. Trade-offs, measured: plots -------------------------------------------------------
+    let t = Instant::now();
+    let inputs = PlotInputs { data: &data, probe: &probe, scene: &scene, albedo: s.albedo, quick: s.quick };
+    let plots = crate::cmd::demo_plots::plots(&inputs, &|what| d.progress(what))?;
+    d.time("measure and draw the plots", secs(t));
+    let mut sec = Section {
+        title: "7. Trade-offs, measured".into(),
+        intro: "What each knob buys, measured on the same data: the order and window of a reconstruction, the 9-term irradiance on every                 probe shipped, the rays and bounces of a bake, the order of a reflection map, and the threads of a bake. Each caption                 names its error measure; the numbers are in summary.json under \"plots\"."
+            .into(),
+        figures: Vec::new(),
+    };
+    let mut plot_data = serde_json::Map::new();
+    for p in plots {
+        let rel = format!("img/{}.svg", p.name);
+        d.files.push((rel.clone(), p.svg.into_bytes()));
+        sec.figures.push(Figure { file: rel, title: p.title, lines: vec![p.caption] });
+        plot_data.insert(p.name, p.data);
+    }
+    d.summary.insert("plots".into(), Value::Object(plot_data));
+    d.sections.push(sec);
+
+    // ---- 8. The interactive viewer -------------------------------------------------------------
     d.progress("building the interactive viewer's scene");
     let t = Instant::now();
     let scene = crate::cmd::view::build_scene(&crate::cmd::view::SceneOptions {
@@ -677,7 +699,8 @@ fn page(d: &Demo, s: &Settings, total: f64) -> String {
          body{font-family:system-ui,sans-serif;max-width:1200px;margin:2em auto;padding:0 1em;background:#111;color:#ddd}\n\
          h1,h2{font-weight:600}a{color:#8cf}p{line-height:1.45;max-width:60em}\n\
          .row{display:flex;flex-wrap:wrap;gap:14px}figure{margin:0 0 14px 0;max-width:280px}\n\
-         figure img{display:block;max-width:100%;image-rendering:pixelated}figcaption{font-size:13px;margin-top:4px}\n\
+         figure img{display:block;max-width:100%;image-rendering:pixelated}\n\
+         figure.plot{max-width:640px}figure.plot img{image-rendering:auto;border-radius:3px}figcaption{font-size:13px;margin-top:4px}\n\
          figcaption b{display:block;color:#fff}.sep{flex-basis:100%;height:0}\n\
          table{border-collapse:collapse;font-size:14px}td,th{border-bottom:1px solid #333;padding:3px 10px;text-align:left}\n\
          td.n{text-align:right;font-variant-numeric:tabular-nums}\n</style>\n</head>\n<body>\n",
@@ -710,7 +733,9 @@ fn page(d: &Demo, s: &Settings, total: f64) -> String {
                 h.push_str("<div class=\"sep\"></div>\n");
                 continue;
             }
-            let _ = write!(h, "<figure><img src=\"{}\" alt=\"{}\"><figcaption><b>{}</b>", f.file, esc(&f.title), esc(&f.title));
+            // Plots (SVG) are drawn for 640 px; the image figures are small multiples.
+            let class = if f.file.ends_with(".svg") { " class=\"plot\"" } else { "" };
+            let _ = write!(h, "<figure{class}><img src=\"{}\" alt=\"{}\"><figcaption><b>{}</b>", f.file, esc(&f.title), esc(&f.title));
             for l in &f.lines {
                 let _ = write!(h, "{}<br>", esc(l));
             }

@@ -14,5 +14,6 @@ pub mod render;
 pub mod shrm;
 pub mod compare;
 pub mod demo;
+pub mod demo_plots;
 pub mod view;
 pub mod ibl;
