@@ -484,8 +484,10 @@ pub const PEAK_FRACTION: f64 = 1.0 / 3.0;
 /// In relative errors a value below this fraction of the peak counts as this fraction (the
 /// floor of `shlight compare`): a near-black axis does not make the mean meaningless.
 pub const RELATIVE_FLOOR: f64 = 0.001;
-/// Shares of the per-direction budget (both measures): truncating the lighting at P_L, and
-/// bilinear interpolation of the grid; the remaining 0.2 is left to the view truncation (P_B).
+/// Shares of the per-direction budget (both measures) for a spectrum without coefficients (the
+/// worst-case model of the view average): truncating the lighting at P_L, and bilinear
+/// interpolation of the grid; the remaining 0.2 is left to the view truncation (P_B, chosen by
+/// the energy model). With the lighting's coefficients see [`TRUNCATION_SPLITS`].
 pub const DIRECTION_TRUNCATION_SHARE: f64 = 0.5;
 pub const DIRECTION_INTERPOLATION_SHARE: f64 = 0.3;
 /// With the lighting's coefficients, the shares of ε (both measures) tried for the truncation
@@ -502,8 +504,8 @@ pub const NEGLIGIBLE_GAIN: f64 = 3e-4;
 /// `Σ_l g_l L_l(d)`, with `L_l(d) = Σ_m L_lm y_lm(d)` the lighting's band-l field and
 /// `g_l = Λ_l ρ̂_l00 / √(4π)` (only p = 0 survives the average over ω_o, and
 /// `L'_l0(d) = Λ_l L_l(d)`); channels averaged. For pure Phong `g_l = c_l` exactly, and the map is
-/// this at every view. For a view-dependent BRDF the per-direction model sees its view average
-/// only; what the view adds is left to the energy model that chooses P_B.
+/// this at every view. The per-pair model uses them for the lighting bands beyond the lighting's
+/// coefficients (a worst-case bound of the view average) and, without coefficients, for all.
 pub fn zonal_gains(c: &BrdfCoeffs) -> Vec<f64> {
     let ch = c.channels();
     (0..=c.lmax()).map(|l| lambda(l) * (0..ch).map(|k| c.get(l, 0, 0, k)).sum::<f64>() / (ch as f64 * (4.0 * PI).sqrt())).collect()
@@ -573,10 +575,11 @@ pub fn fibonacci_directions(n: usize) -> Vec<[f64; 3]> {
 /// The per-direction error estimate of a map ([`directional_estimate`]), luminance.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DirectionalEstimate {
-    /// Mean over the map axes (uniform in solid angle) of `|error| / max(value, 1 % of the
-    /// peak)`: truncation at P_L (after clamping at 0) plus bilinear interpolation.
+    /// Mean over (axis, view) pairs (axes uniform in solid angle, views uniform in the view
+    /// coordinate) of `|error| / max(value, 0.1 % of the peak)`: truncation at (P_L, P_B) (after
+    /// clamping at 0) plus bilinear interpolation.
     pub mean_relative: f64,
-    /// The largest `|error|` over the map axes over the map's peak.
+    /// The largest `|error|` over the pairs over the map's peak.
     pub max_over_peak: f64,
     /// The two parts of both measures: `[truncation, interpolation]`.
     pub mean_parts: [f64; 2],
@@ -935,8 +938,9 @@ pub struct OrderChoice {
     /// The orders of the coefficients the estimate was computed from.
     pub probe_lmax: usize,
     pub probe_view_lmax: usize,
-    /// False when the probe's last view band still holds a noticeable share of the energy (then
-    /// the view part of the estimate, which cannot see beyond the probe, is a lower bound).
+    /// False when the probe's last view bands still matter (the energy model's last band holds a
+    /// noticeable share, or the per-pair estimate at view degree 14 is more than ε/4 above the
+    /// one at 16): then the estimate, which cannot see beyond the probe's 16, is a lower bound.
     pub reliable: bool,
     /// Whether the estimates meet ε: per direction, mean relative ≤ ε and max ≤ ε/3 of the
     /// peak; RMS ≤ 2ε/3 (false when the storage budget or the order limits stop it).
@@ -954,18 +958,19 @@ pub const DEFAULT_MAX_BYTES: u64 = 256 << 20;
 /// Pick `P_L`, `P_B` and the grid size for a target `epsilon` (any of them may be given
 /// instead), for a lighting of the given spectrum, within `max_bytes` of coefficients.
 ///
-/// **What ε means.** Per direction (the map's axes, uniformly over the sphere, in luminance):
-/// the mean of `|error| / max(value, 1 % of the peak)` is at most ε and the largest error at
-/// most ε/3 of the map's peak, as estimated by [`DirectionalEstimate`] on the lighting's own
-/// band fields (with [`Spectrum::Lighting`]; a worst-case bound otherwise). Half of that budget
-/// goes to truncating the lighting (the smallest such `P_L`), 0.3 to bilinear interpolation
-/// (the smallest such grid), the rest to the view truncation, for which `P_B` is chosen by
-/// the energy (RMS) estimate over every axis and view at `2ε/3` (a view-dependent error
-/// cannot be seen by the zonal-equivalent model). The energy estimate also bounds `P_L` and
-/// the grid from below. Of the pairs found for each `P_B` the smallest map is taken. When no
-/// pair fits the budget, the pair (and grid) within the budget with the smallest energy
-/// estimate is taken instead and [`OrderChoice::meets_target`] is false. The probe orders grow
-/// until the BRDF's gains beyond them are negligible (`P_L ≤ 160`, `P_B ≤ 16`).
+/// **What ε means.** Over (axis, view) pairs (axes uniformly over the sphere, views uniformly in
+/// the map's view coordinate, luminance): the mean of `|error| / max(value, 0.1 % of the peak)`
+/// is at most ε and the largest error at most ε/3 of the map's peak, as estimated by
+/// [`DirectionalEstimate`] (with [`Spectrum::Lighting`]: the exact truncated series at 3072
+/// pairs against the series to the probe orders, view degree 16 — view degrees above 16 are not
+/// seen, and [`OrderChoice::reliable`] is false where they still matter; a worst-case bound of
+/// the view average otherwise), and the energy (RMS) estimate over every axis and view at most
+/// `2ε/3`. For every `P_B` and split of ε ([`TRUNCATION_SPLITS`]) the smallest `P_L` whose
+/// truncation meets its share and the smallest grid for the rest (at least the energy
+/// criterion's) are tried; the smallest map that meets every target within the budget is taken.
+/// When none does, the smallest map within 10 % of the best worst ratio of estimate to target
+/// (grids from the mean measure only) is taken and [`OrderChoice::meets_target`] is false. The
+/// probe orders grow until the BRDF's gains beyond them are negligible (`P_L ≤ 160`, `P_B ≤ 16`).
 pub fn choose_orders(
     brdf: &Brdf,
     epsilon: f64,
