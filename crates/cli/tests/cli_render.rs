@@ -182,6 +182,12 @@ fn demo_writes_a_page_of_non_constant_images() {
     assert!(srcs.len() >= 25, "{} images", srcs.len());
     for s in &srcs {
         assert!(!s.starts_with('/') && !s.contains("://"), "{s}: not a relative link");
+        if s.ends_with(".svg") {
+            // A plot: an SVG document with a title and labelled axes (checked in shlight-render).
+            let svg = std::fs::read_to_string(out.join(s)).unwrap_or_else(|e| panic!("{s}: {e}"));
+            assert!(svg.starts_with("<svg") && svg.contains("<polyline") && svg.contains("<text"), "{s}: not a plot");
+            continue;
+        }
         let img = read_image(&out.join(s)).unwrap_or_else(|e| panic!("{s}: {e}"));
         let (m, sd) = image_stats(&img);
         assert!(m > 1e-3 && m < 0.999, "{s}: blank (mean {m})");
@@ -209,6 +215,27 @@ fn demo_writes_a_page_of_non_constant_images() {
     for (k, v) in summary["reconstruction"].as_array().unwrap().iter().map(|r| (r["lmax"].clone(), r["rel_l2"].as_f64().unwrap())) {
         assert!(v > 0.0 && v < 1.5, "lmax {k}: {v}");
     }
+    // The plots are on the page and their numbers show the trends they are drawn for.
+    let plots = &summary["plots"];
+    for name in ["plot_recon_error", "plot_recon_negative", "plot_irradiance_probes", "plot_prt_samples", "plot_prt_bounces", "plot_shrm_orders", "plot_bake_threads"] {
+        assert!(html.contains(&format!("src=\"img/{name}.svg\"")), "{name} is not on the page");
+        assert!(plots[name].is_object(), "summary.json has no plots.{name}");
+    }
+    let ys = |v: &serde_json::Value| v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect::<Vec<_>>();
+    let none = ys(&plots["plot_recon_error"]["rel_l2"]["no window"]);
+    assert!(none.last() < none.first(), "raw reconstruction error should fall with lmax: {none:?}");
+    let dering = ys(&plots["plot_recon_negative"]["negative_percent"]["dering"]);
+    assert!(dering.iter().all(|&v| v < 0.5), "dering leaves negative area: {dering:?}");
+    let probes = plots["plot_irradiance_probes"]["probes"].as_array().unwrap();
+    assert!(probes.len() >= 3, "{probes:?}");
+    assert!(ys(&plots["plot_irradiance_probes"]["mean_of_peak_percent"]).iter().all(|&v| v > 0.0 && v < 5.0));
+    let samples = ys(&plots["plot_prt_samples"]["rel_rms_percent"]);
+    assert!(samples.last() < samples.first(), "more rays should mean less noise: {samples:?}");
+    let bounces = ys(&plots["plot_prt_bounces"]["rel_rms_percent"]);
+    assert!(bounces.windows(2).all(|w| w[1] < w[0]), "each bounce should shrink the truncation: {bounces:?}");
+    let s8 = ys(&plots["plot_shrm_orders"]["phong:s=8"]);
+    assert!(s8.last().unwrap() < &1.0 && s8.last() < s8.first(), "Phong 8 converges with order: {s8:?}");
+    assert!(ys(&plots["plot_bake_threads"]["mrays_per_s"]).iter().all(|&v| v > 0.0));
 }
 
 #[test]
