@@ -12,8 +12,11 @@
 //! any policy); for two-sided also the back sides.
 //!
 //! ```text
-//! cargo run --release -p shlight-transfer --example white_furnace -- [MESH...] [--samples N] [--bounces B]
+//! cargo run --release -p shlight-transfer --example white_furnace -- [MESH...] [--samples N] [--bounces B] [--pockets DIR]
 //! ```
+//! `--pockets DIR` also writes `DIR/<mesh>_pockets.ply`: the mesh with vertex colours, white, and
+//! red at the vertices whose front side sees no sky (for `shlight render … --mode irradiance`,
+//! which takes the albedo from the vertex colours).
 //! (default: the bunny, dragon and Happy Buddha at res4, 256 rays per vertex, 8 bounces, seed 1).
 use shlight_geometry::{Backend, LoadOptions, Mesh};
 use shlight_transfer::progress::Silent;
@@ -61,10 +64,28 @@ fn row(label: &str, b: &[f64], b0: &[f64], used: &[bool]) -> String {
     )
 }
 
+/// An ASCII PLY of `mesh` with vertex colours: red where `b0` is 0 (no direct sky), else white.
+fn pockets_ply(mesh: &Mesh, b0: &[f64]) -> String {
+    let mut s = format!(
+        "ply\nformat ascii 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nelement face {}\nproperty list uchar int vertex_indices\nend_header\n",
+        mesh.positions.len(),
+        mesh.triangles.len()
+    );
+    for (p, &b) in mesh.positions.iter().zip(b0) {
+        let g = if b == 0.0 { 0 } else { 255 };
+        s += &format!("{} {} {} 255 {g} {g}\n", p[0], p[1], p[2]);
+    }
+    for t in &mesh.triangles {
+        s += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
+    }
+    s
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let samples: usize = arg(&args, "--samples", 256);
     let bounces: usize = arg(&args, "--bounces", 8);
+    let pockets: Option<PathBuf> = args.iter().position(|a| a == "--pockets").and_then(|i| args.get(i + 1)).map(PathBuf::from);
     let mut meshes: Vec<PathBuf> = Vec::new();
     let mut i = 0;
     while i < args.len() {
@@ -112,6 +133,11 @@ fn main() {
             println!("{}", row(&format!("{name} ({} v), {}, front", nv - unused, policy.name()), &b[..nv], &b0[..nv], &used));
             if policy == BackFaces::TwoSided {
                 println!("{}", row(&format!("{name}, {}, back", policy.name()), &b[nv..], &b0[nv..], &used));
+                if let Some(dir) = &pockets {
+                    let out = dir.join(format!("{}_pockets.ply", name.trim_end_matches(".ply")));
+                    std::fs::write(&out, pockets_ply(&mesh, &b0[..nv])).unwrap_or_else(|e| panic!("{}: {e}", out.display()));
+                    eprintln!("wrote {}", out.display());
+                }
             }
             eprintln!("{name} {}: baked in {secs:.1} s, {:.2} % of the rays hit a back face; {unused} vertices no triangle uses", policy.name(), 100.0 * r.stats.back_face_fraction);
         }

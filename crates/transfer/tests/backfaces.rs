@@ -149,3 +149,24 @@ fn a_two_sided_split_bake_and_its_file_round_trip() {
     assert_ne!(BACK_STREAM_SALT, 0);
     assert_ne!(whole.transfer(0, 0), whole.back_transfer(0, 0).unwrap());
 }
+
+/// Two-sided bakes through obvhs and Embree agree as one-sided ones do (backend_agreement.rs):
+/// the same counts and the transfer of both sides within 1e-5 of max |T| on the res4 bunny,
+/// whose open base and twin faces send rays to back faces. Skipped without Embree.
+#[test]
+fn backends_agree_on_a_two_sided_bake() {
+    use shlight_geometry::Backend;
+    if !Backend::Embree.is_available() {
+        assert!(std::env::var_os("SHLIGHT_REQUIRE_EMBREE").is_none(), "SHLIGHT_REQUIRE_EMBREE is set but the Embree backend is not compiled in");
+        eprintln!("SKIPPED: the Embree backend is not compiled in");
+        return;
+    }
+    let mesh = common::load("bun_zipper_res4.ply");
+    let o = BakeOptions { lmax: 4, mode: Mode::Interreflected, bounces: 3, samples: 64, backfaces: BackFaces::TwoSided, ..Default::default() };
+    let run = |b: Backend| bake(&mesh, mesh.tracer(b).unwrap().as_ref(), &o, &Silent).unwrap();
+    let (a, e) = (run(Backend::Obvhs), run(Backend::Embree));
+    assert_eq!((a.stats.blocked_fraction, a.stats.back_face_fraction, a.stats.gather_entries), (e.stats.blocked_fraction, e.stats.back_face_fraction, e.stats.gather_entries));
+    let max_t = a.prt.diffuse.iter().fold(0.0f32, |m, x| m.max(x.abs()));
+    let worst = a.prt.diffuse.iter().zip(&e.prt.diffuse).map(|(x, y)| (x - y).abs()).fold(0.0f32, f32::max) / max_t;
+    assert!(worst < 1e-5, "two-sided transfer differs by {worst:e} of max |T| between the backends");
+}
