@@ -4,7 +4,7 @@
     python3 bench/irradiance_table.py [PROBE_DIR] [--shlight target/release/shlight]
 
 Runs `shlight irradiance PROBE --compare --json` (128x64 lat-long grid of normals, lmax 1,2,4,6,8)
-on every .hdr in PROBE_DIR (default ../shared/data/probes) and prints Markdown tables: the errors of
+on every .hdr in PROBE_DIR (default data/probes) and prints Markdown tables: the errors of
 the 9-term (lmax 2) approximation, the error against lmax, and the energy per band.
 """
 import argparse
@@ -18,7 +18,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("probes", nargs="?", default=os.path.join(ROOT, "..", "shared", "data", "probes"))
+    ap.add_argument("probes", nargs="?", default=os.path.join(ROOT, "data", "probes"))
     ap.add_argument("--shlight", default=os.path.join(ROOT, "target", "release", "shlight"))
     a = ap.parse_args()
     runs = []

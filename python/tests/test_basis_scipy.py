@@ -1,6 +1,6 @@
 """shlight.basis against scipy's complex spherical harmonics, and its argument checks.
 
-The conversion from scipy to shlight's convention (docs/conventions.md, SH-LIGHTING.md §2):
+The conversion from scipy to shlight's convention (docs/conventions.md):
 
 scipy's complex harmonics include the Condon-Shortley phase,
     Y_l^m(theta, phi) = (-1)^m K_l^m Pbar_l^m(cos theta) e^{i m phi}    (m >= 0),

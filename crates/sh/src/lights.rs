@@ -3,7 +3,7 @@
 //!
 //! Every light is symmetric about an axis `a`, so it is described by zonal coefficients `g_l`
 //! (about +z) and turned to its axis by zonal rotation: `c_lm = Λ_l g_l y_lm(a)`,
-//! `Λ_l = √(4π/(2l+1))` (SH-LIGHTING.md §3).
+//! `Λ_l = √(4π/(2l+1))` (docs/conventions.md).
 //!
 //! ## Radiometric meaning
 //! The coefficients describe **radiance** `L(ω)` (W m⁻² sr⁻¹, or whatever unit the colour is in),

@@ -2,8 +2,8 @@
 //!
 //! Per-vertex transfer baked by ray tracing a mesh against itself, so relighting under any
 //! low-frequency environment — rotated freely — is a dot product per vertex (diffuse) or a
-//! matrix-vector product (glossy). Formulas and conventions: `shared/docs/SH-LIGHTING.md` §3 and
-//! `docs/formats.md` (the `.prt` file); real SH without the Condon–Shortley phase, index
+//! matrix-vector product (glossy). Formulas and conventions: Sloan, Kautz & Snyder 2002,
+//! `docs/conventions.md` and `docs/formats.md` (the `.prt` file); real SH without the Condon–Shortley phase, index
 //! `i = l(l+1)+m`, as everywhere in shlight.
 //!
 //! * [`bake`]: unshadowed (exact), shadowed and interreflected diffuse transfer vectors
