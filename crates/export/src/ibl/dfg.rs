@@ -8,8 +8,9 @@
 //! `Λ(c) = (√(1 + α² (1 − c²)/c²) − 1)/2` (Heitz 2014). Changing variables to the half vector
 //! (`dl = 4 (v·h) dh`) and drawing `h` from `D(n·h)(n·h)` by the GGX inverse CDF `u ↦ cos²θ_h =
 //! (1 − u)/(1 + (α² − 1)u)`, both are integrals over the unit square of
-//! `G (v·h) / ((n·h)(n·v))` times the Fresnel weights, which [`dfg`] evaluates by a product
-//! Gauss–Legendre rule (64 nodes in u, 64 in φ ∈ [0, π], using the symmetry φ ↔ −φ).
+//! `G (v·h) / ((n·h)(n·v))` times the Fresnel weights, which [`dfg`] evaluates by Gauss–Legendre
+//! rules: 64 nodes in u (graded towards the end of the visible range) and, for each, 48 in φ over the part `[0, φ_max]` where `n·l > 0`
+//! (closed form; the symmetry φ ↔ −φ gives the rest), so the integrand has no kink.
 //!
 //! Table layout: texel `(i, j)` (column i, row j, row 0 first) holds `(A, B)` at
 //! `n·v = (i + ½)/W` and roughness `(j + ½)/H`.
@@ -37,28 +38,44 @@ pub fn dfg(n_dot_v: f64, roughness: f64) -> (f64, f64) {
     let alpha = roughness * roughness;
     let a2 = alpha * alpha;
     let nv = n_dot_v.clamp(1e-6, 1.0);
-    let v = [(1.0 - nv * nv).sqrt(), 0.0, nv];
-    let (ux, uw) = shlight_sh::quadrature::gauss_legendre(64);
-    let (px, pw) = shlight_sh::quadrature::gauss_legendre(64);
+        let (ux, uw) = shlight_sh::quadrature::gauss_legendre(64);
+    let (px, pw) = shlight_sh::quadrature::gauss_legendre(48);
+    let sv = (1.0 - nv * nv).sqrt();
+    // Nothing is visible beyond θ_h = π/4 + θ_v/2 (there l leaves the hemisphere even at φ = 0),
+    // where the visible φ range closes like a square root: u runs over [0, u_end] with
+    // u = u_end (1 − (1 − t)³), which grades the nodes towards that end.
+    let c_end2 = (0.25 * PI + 0.5 * nv.acos()).min(0.5 * PI).cos().powi(2);
+    let u_end = (1.0 - c_end2) / (1.0 + (a2 - 1.0) * c_end2);
     let (mut a, mut b) = (0.0, 0.0);
-    for (xu, wu) in ux.iter().zip(&uw) {
-        let u = 0.5 * (xu + 1.0);
+    for (xu, wu0) in ux.iter().zip(&uw) {
+        let t = 0.5 * (xu + 1.0);
+        let u = u_end * (1.0 - (1.0 - t).powi(3));
+        // du = u_end · 3 (1 − t)² dt, dt = dx/2; the factor 2 makes `wu` the [0, 1] weight that
+        // the ½ below expects.
+        let wu = &(wu0 * u_end * 3.0 * (1.0 - t).powi(2));
         let c2 = (1.0 - u) / (1.0 + (a2 - 1.0) * u);
         let c = c2.sqrt();
         let s = (1.0 - c2).max(0.0).sqrt();
+        // n·l = 2 (v·h)(n·h) − n·v > 0 ⇔ v·h = sv s cos φ + nv c > nv/(2c) ⇔ cos φ > κ: the
+        // visible φ range is [0, φ_max] (by symmetry), integrated on its own so that the
+        // integrand is smooth.
+        let kappa = if sv * s > 0.0 { (nv / (2.0 * c) - nv * c) / (sv * s) } else if nv * c > nv / (2.0 * c) { -2.0 } else { 2.0 };
+        if kappa >= 1.0 {
+            continue;
+        }
+        let phi_max = kappa.max(-1.0).acos();
         for (xp, wp) in px.iter().zip(&pw) {
-            let phi = 0.5 * PI * (xp + 1.0);
-            let h = [s * phi.cos(), s * phi.sin(), c];
-            let vh = v[0] * h[0] + v[2] * h[2];
-            let nl = 2.0 * vh * h[2] - v[2];
+            let phi = 0.5 * phi_max * (xp + 1.0);
+            let vh = sv * s * phi.cos() + nv * c;
+            let nl = 2.0 * vh * c - nv;
             if nl <= 0.0 || vh <= 0.0 {
                 continue;
             }
             let g_vis = g_height_correlated(nv, nl, alpha) * vh / (c * nv);
             let fc = (1.0 - vh).powi(5);
-            // du on [0,1] is half the [-1,1] weight; φ over [0,π] stands for [0,2π] (symmetry),
-            // and the density in (u, φ) is 1/(2π): 0.5 wu · (π/2) wp · 2 / (2π) = wu wp / 4.
-            let w = 0.25 * wu * wp;
+            // du: half the [−1, 1] weight; φ ∈ [0, φ_max] stands for [−φ_max, φ_max] and the
+            // density in (u, φ) is 1/(2π): 0.5 wu · (φ_max/2) wp · 2 / (2π).
+            let w = 0.5 * wu * 0.5 * phi_max * wp / PI;
             a += w * (1.0 - fc) * g_vis;
             b += w * fc * g_vis;
         }

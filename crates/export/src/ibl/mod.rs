@@ -41,6 +41,9 @@ pub enum Method {
     Sh,
     /// Filtered importance sampling.
     FilteredSampling,
+    /// Filtered polar quadrature of the lobe (rings of equal lobe mass, near-square cells, each
+    /// cell one pyramid look-up at the level of its solid angle).
+    FilteredQuadrature,
     /// Plain importance sampling of the full-resolution source (the baseline of the benchmark).
     PlainSampling,
 }
@@ -51,6 +54,7 @@ impl Method {
             Method::Source => "source",
             Method::Sh => "sh",
             Method::FilteredSampling => "filtered-sampling",
+            Method::FilteredQuadrature => "filtered-quadrature",
             Method::PlainSampling => "plain-sampling",
         }
     }
@@ -59,8 +63,10 @@ impl Method {
 /// Which methods the builder may use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Choice {
-    /// SH where its estimated error is within target, filtered sampling elsewhere.
+    /// SH where its estimated error is within target, filtered quadrature elsewhere.
     Auto,
+    /// Filtered quadrature for every mip above 0.
+    Quadrature,
     /// Filtered importance sampling for every mip above 0.
     Sampling,
     /// Plain importance sampling (no source pyramid) for every mip above 0: the baseline.
@@ -85,12 +91,20 @@ pub struct PrefilterOptions {
     pub sh_lmax: usize,
     /// The largest estimated relative RMS error for which a mip is built from SH.
     pub sh_target: f64,
+    /// Rings of the filtered quadrature.
+    pub rings: usize,
+    /// Added to the sample's level `½ log2(Ω_s/Ω_p)` (Křivánek & Colbert use 1).
+    pub lod_bias: f64,
 }
 
 /// Default importance samples per texel (filtered sampling).
 pub const DEFAULT_SAMPLES: u32 = 128;
 /// Default highest SH band of the frequency-space path.
 pub const DEFAULT_SH_LMAX: usize = 48;
+/// Default number of rings of the filtered quadrature.
+pub const DEFAULT_RINGS: usize = 32;
+/// Default level bias of filtered importance sampling.
+pub const DEFAULT_LOD_BIAS: f64 = 1.0;
 /// Default SH error target (relative RMS).
 pub const DEFAULT_SH_TARGET: f64 = 0.002;
 
@@ -108,6 +122,8 @@ impl PrefilterOptions {
             choice: Choice::Auto,
             sh_lmax: DEFAULT_SH_LMAX,
             sh_target: DEFAULT_SH_TARGET,
+            lod_bias: DEFAULT_LOD_BIAS,
+            rings: DEFAULT_RINGS,
         }
     }
 
@@ -201,14 +217,21 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
                 method: Method::PlainSampling,
                 sh_lmax: None,
                 sh_estimate: None,
-                faces: pyramid.sample(n, alpha, opts.plain_samples, false),
+                faces: pyramid.sample(n, alpha, opts.plain_samples, None),
+            },
+            Choice::Quadrature => Level {
+                roughness,
+                method: Method::FilteredQuadrature,
+                sh_lmax: None,
+                sh_estimate: None,
+                faces: pyramid.quadrature(n, alpha, opts.rings),
             },
             Choice::Sampling => Level {
                 roughness,
                 method: Method::FilteredSampling,
                 sh_lmax: None,
                 sh_estimate: None,
-                faces: pyramid.sample(n, alpha, opts.samples, true),
+                faces: pyramid.sample(n, alpha, opts.samples, Some(opts.lod_bias)),
             },
             Choice::Auto => {
                 let factors = ggx::zonal_factors(alpha, 8 * opts.sh_lmax.max(2));
@@ -218,10 +241,10 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
                 } else {
                     Level {
                         roughness,
-                        method: Method::FilteredSampling,
+                        method: Method::FilteredQuadrature,
                         sh_lmax: None,
                         sh_estimate: Some(estimate),
-                        faces: pyramid.sample(n, alpha, opts.samples, true),
+                        faces: pyramid.quadrature(n, alpha, opts.rings),
                     }
                 }
             }
@@ -322,16 +345,49 @@ impl Pyramid {
         [0, 1, 2].map(|k| (1.0 - f) * a[k] as f64 + f * b[k] as f64)
     }
 
+    /// Filtered-quadrature prefilter of six `n×n` faces at `alpha` ([`quadrature_nodes`]).
+    pub fn quadrature(&self, n: usize, alpha: f64, rings: usize) -> Vec<Image> {
+        let s = self.size() as f64;
+        let nodes = quadrature_nodes(alpha, rings, 4.0 * PI / (6.0 * s * s));
+        face_directions(n)
+            .into_iter()
+            .map(|dirs| {
+                let data: Vec<f32> = dirs
+                    .par_iter()
+                    .flat_map_iter(|r| {
+                        let (t, b) = ggx::tangent_frame(*r);
+                        let (mut acc, mut wsum) = ([0.0f64; 3], 0.0);
+                        for x in &nodes {
+                            let d = x.dir;
+                            let l = [0, 1, 2].map(|k| d[0] * t[k] + d[1] * b[k] + d[2] * r[k]);
+                            let v = self.lookup(l, x.lod);
+                            for k in 0..3 {
+                                acc[k] += x.weight * v[k];
+                            }
+                            wsum += x.weight;
+                        }
+                        acc.map(|a| if wsum > 0.0 { (a / wsum) as f32 } else { 0.0 })
+                    })
+                    .collect();
+                Image::from_data(n, n, data).expect("sizes match")
+            })
+            .collect()
+    }
+
     /// Importance-sampled prefilter of six `n×n` faces at `alpha` with `samples` per texel;
-    /// `filtered`: Křivánek–Colbert level selection, else every sample reads level 0.
-    pub fn sample(&self, n: usize, alpha: f64, samples: u32, filtered: bool) -> Vec<Image> {
+    /// `lod_bias`: Křivánek–Colbert level selection with that bias, `None`: every sample reads
+    /// level 0.
+    pub fn sample(&self, n: usize, alpha: f64, samples: u32, lod_bias: Option<f64>) -> Vec<Image> {
         let lobe = ggx::sample_directions(alpha, samples);
         // Texel solid angle of level 0 (the cube's mean) and each sample's solid angle 1/(N pdf).
         let s = self.size() as f64;
         let omega_p = 4.0 * PI / (6.0 * s * s);
         let lods: Vec<f64> = lobe
             .iter()
-            .map(|x| if filtered { (0.5 * (1.0 / (samples as f64 * x.pdf) / omega_p).log2() + 1.0).max(0.0) } else { 0.0 })
+            .map(|x| match lod_bias {
+                Some(bias) => (0.5 * (1.0 / (lobe.len() as f64 * x.pdf) / omega_p).log2() + bias).max(0.0),
+                None => 0.0,
+            })
             .collect();
         face_directions(n)
             .into_iter()
@@ -357,6 +413,60 @@ impl Pyramid {
             })
             .collect()
     }
+}
+
+/// One node of the filtered quadrature: the light direction in the lobe's frame (R = +z), its
+/// weight `K(θ) dω` and its pyramid level.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    dir: [f64; 3],
+    weight: f64,
+    lod: f64,
+}
+
+/// The nodes of the filtered quadrature at `alpha` for a pyramid whose level-0 texels subtend
+/// `omega_p`: `rings` rings in θ_l ∈ [0, π/2] whose edges are the lobe's quantiles (equal mass
+/// of `D(n·h)(n·h)` between edges: `θ_l = 2θ_h`, `cos²θ_h = (1 − u)/(1 + (α² − 1)u)` at
+/// `u = k/rings · u_end`, `u_end` the mass inside θ_h = π/4; rings wider than 0.07 rad split
+/// evenly), each ring cut into `N_φ ≈ 2π sin θ / Δθ` (at most 64) cells; a node at each cell's centre weighs `K(θ) sin θ Δθ Δφ` and reads the
+/// level whose texel spans the cell's longer side `s`, `½ log2(s²/Ω_p)`.
+fn quadrature_nodes(alpha: f64, rings: usize, omega_p: f64) -> Vec<Node> {
+    let a2 = alpha * alpha;
+    let c_end2 = (0.25 * PI).cos().powi(2);
+    let u_end = (1.0 - c_end2) / (1.0 + (a2 - 1.0) * c_end2);
+    let theta_l = |u: f64| 2.0 * ((1.0 - u) / (1.0 + (a2 - 1.0) * u)).sqrt().clamp(-1.0, 1.0).acos();
+    // Ring edges: the lobe's mass quantiles, refined so that no ring is wider than MAX_RING.
+    const MAX_RING: f64 = 0.07;
+    const MAX_PHI: usize = 64;
+    let mut edges = vec![0.0];
+    for k in 1..=rings {
+        let t = theta_l(u_end * k as f64 / rings as f64).min(0.5 * PI);
+        let last = *edges.last().expect("non-empty");
+        let pieces = ((t - last) / MAX_RING).ceil().max(1.0) as usize;
+        for p in 1..=pieces {
+            edges.push(last + (t - last) * p as f64 / pieces as f64);
+        }
+    }
+    let mut nodes = Vec::new();
+    for w in edges.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        let dth = t1 - t0;
+        let th = 0.5 * (t0 + t1);
+        let n_phi = ((2.0 * PI * th.sin() / dth).round() as usize).clamp(3, MAX_PHI);
+        let dphi = 2.0 * PI / n_phi as f64;
+        // Exact solid angle of the cell: Δφ (cos t0 − cos t1).
+        let omega = dphi * (t0.cos() - t1.cos());
+        let weight = ggx::kernel(th.cos(), alpha) * omega;
+        // The look-up covers the cell's longer side (cells are square up to MAX_PHI).
+        let side = dth.max(th.sin() * dphi);
+        let lod = (0.5 * (side * side / omega_p).log2()).max(0.0);
+        let (st, ct) = th.sin_cos();
+        for j in 0..n_phi {
+            let ph = dphi * (j as f64 + 0.5);
+            nodes.push(Node { dir: [st * ph.cos(), st * ph.sin(), ct], weight, lod });
+        }
+    }
+    nodes
 }
 
 /// 2×2 box filter of a square face (sizes ≥ 2; a 1×1 face is returned as is).
