@@ -25,7 +25,8 @@ use shlight_render::perspective::PerspectiveCamera;
 use shlight_render::prt::{render_diffuse, render_glossy};
 use shlight_render::GBuffer;
 use shlight_sh::window::WindowSpec;
-use shlight_transfer::progress::Silent;
+use shlight_transfer::progress::{Progress, TerminalBar};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use shlight_transfer::{bake, Albedo, BakeOptions, Mode, PrtFile};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -160,6 +161,24 @@ struct Demo {
     viewer: Option<shlight_view::scene::SceneFiles>,
     /// The output folder as given (for the page's instructions).
     out_dir: String,
+}
+
+/// A path tracer's progress callback (cumulative `(done, total)` pixels) driving `bar`, a
+/// terminal bar on stderr (drawn only on a terminal): one stage per pass.
+fn pixel_bar<'a>(what: &'a str, bar: &'a TerminalBar) -> impl Fn(usize, usize) + Sync + 'a {
+    let last = AtomicUsize::new(usize::MAX);
+    move |done, total| {
+        let prev = last.swap(done, Ordering::Relaxed);
+        if prev == usize::MAX || done < prev {
+            bar.stage(what, total as u64, "pixels");
+            bar.advance(done as u64);
+        } else {
+            bar.advance((done - prev) as u64);
+        }
+        if done == total {
+            bar.finish_stage();
+        }
+    }
 }
 
 fn secs(t: Instant) -> f64 {
@@ -435,14 +454,14 @@ pub fn run(a: Args) -> Result<()> {
         ..Default::default()
     };
     let t = Instant::now();
-    let prt_un = bake(&scene.mesh, scene.tracer.as_ref(), &base, &Silent).map_err(|e| anyhow!("{e}"))?.prt;
+    let prt_un = bake(&scene.mesh, scene.tracer.as_ref(), &base, &TerminalBar::new(false)).map_err(|e| anyhow!("{e}"))?.prt;
     let t_un = secs(t);
     let t = Instant::now();
     let ir = bake(
         &scene.mesh,
         scene.tracer.as_ref(),
         &BakeOptions { mode: Mode::Interreflected, bounces: s.bounces, keep_bounces: true, ..base.clone() },
-        &Silent,
+        &TerminalBar::new(false),
     )
     .map_err(|e| anyhow!("{e}"))?;
     let t_ir = secs(t);
@@ -463,16 +482,17 @@ pub fn run(a: Args) -> Result<()> {
         imgs.push((name, img, tr));
     }
     d.progress(&format!("path tracing the reference with the band-limited light ({} spp, {} bounces)", s.spp_band, s.bounces));
+    let pt_bar = TerminalBar::new(false);
     let env_band = Environment::Sh(light.clone());
     let o = PathOptions { spp: s.spp_band, bounces: s.bounces, seed: 7, sampling: Sampling::Cosine };
-    let (pt_band, pst_band) = path_trace(&scene, &hits, &env_band, &albedo, &o, &|_, _| {}).map_err(|e| anyhow!("{e}"))?;
+    let (pt_band, pst_band) = path_trace(&scene, &hits, &env_band, &albedo, &o, &pixel_bar("path tracer, SH light", &pt_bar)).map_err(|e| anyhow!("{e}"))?;
     d.time(&format!("path tracer, SH light lmax {lmax}: {} paths ({:.2} M samples/s)", pst_band.paths, pst_band.paths_per_second() / 1e6), pst_band.seconds);
     let o0 = PathOptions { spp: s.spp_band, bounces: 0, seed: 8, sampling: Sampling::Cosine };
-    let (pt_direct, pst_direct) = path_trace(&scene, &hits, &env_band, &albedo, &o0, &|_, _| {}).map_err(|e| anyhow!("{e}"))?;
+    let (pt_direct, pst_direct) = path_trace(&scene, &hits, &env_band, &albedo, &o0, &pixel_bar("path tracer, direct", &pt_bar)).map_err(|e| anyhow!("{e}"))?;
     d.time(&format!("path tracer, direct only, SH light: {} paths ({:.2} M samples/s)", pst_direct.paths, pst_direct.paths_per_second() / 1e6), pst_direct.seconds);
     d.progress(&format!("path tracing the reference with the full probe ({} spp, {} bounces)", s.spp_full, s.bounces));
     let of = PathOptions { spp: s.spp_full, bounces: s.bounces, seed: 9, sampling: Sampling::Mis };
-    let (pt_full, pst_full) = path_trace(&scene, &hits, &env_full, &albedo, &of, &|_, _| {}).map_err(|e| anyhow!("{e}"))?;
+    let (pt_full, pst_full) = path_trace(&scene, &hits, &env_full, &albedo, &of, &pixel_bar("path tracer, probe", &pt_bar)).map_err(|e| anyhow!("{e}"))?;
     d.time(&format!("path tracer, full probe: {} paths ({:.2} M samples/s)", pst_full.paths, pst_full.paths_per_second() / 1e6), pst_full.seconds);
 
     let mut sec = Section {
@@ -542,7 +562,7 @@ pub fn run(a: Args) -> Result<()> {
         &scene.mesh,
         scene.tracer.as_ref(),
         &BakeOptions { lmax: gl, mode: Mode::Shadowed, glossy: true, samples: s.samples, glossy_samples: Some(s.glossy_samples), ..base.clone() },
-        &Silent,
+        &TerminalBar::new(false),
     )
     .map_err(|e| anyhow!("{e}"))?;
     let t_gb = secs(t);
