@@ -100,7 +100,7 @@ pub fn transferred_radiance(prt: &PrtFile, light: &ShCoeffs) -> Result<Vec<f32>>
 }
 
 /// A glossy PRT image: `kd · (diffuse PRT) + ks · (Phong lobe of exponent `phong` on the
-/// transferred radiance)` (see the module docs); background and back faces black.
+/// transferred radiance)` (see the module docs); background black, back faces black or (two-sided hit buffer) shaded from the back sides.
 pub fn render_glossy(hits: &HitBuffer, mesh: &Mesh, prt: &PrtFile, light: &ShCoeffs, phong: f64, kd: f32, ks: f32) -> Result<Image> {
     check_prt(mesh, prt, hits)?;
     let lmax = prt.header.lmax as usize;

@@ -11,7 +11,7 @@ use shlight_render::environment::Environment;
 use shlight_render::mesh::{trace_primary, trace_primary_with, BackFaces, HitBuffer, Scene, VertexAlbedo};
 use shlight_render::pathtrace::{path_trace, path_trace_visibility, PathOptions, Sampling, Visibility};
 use shlight_render::perspective::PerspectiveCamera;
-use shlight_render::prt::render_diffuse;
+use shlight_render::prt::{render_diffuse, render_glossy};
 use shlight_sh::ShCoeffs;
 use shlight_transfer::progress::Silent;
 use shlight_transfer::{bake, Albedo, BakeOptions, Mode, PrtFile};
@@ -136,8 +136,18 @@ fn prt_and_the_path_tracer_agree_inside_an_open_sphere() {
     assert!((prt_out - rho).abs() < 1e-4 && (pt_out - rho).abs() < 1e-3, "outside {prt_out} {pt_out}");
     // Visibility off (direct light, no self-shadowing): ρ everywhere, inside too.
     let o0 = PathOptions { bounces: 0, ..o };
-    let (off, st) = path_trace_visibility(&s, &hb, &Environment::Sh(light), &VertexAlbedo::Constant([rho as f32; 3]), Visibility::Off, &o0, &|_, _| {}, &|| false).unwrap();
+    let (off, st) = path_trace_visibility(&s, &hb, &Environment::Sh(light.clone()), &VertexAlbedo::Constant([rho as f32; 3]), Visibility::Off, &o0, &|_, _| {}, &|| false).unwrap();
     assert_eq!(st.rays, 0);
     let (off_in, _) = mean_over(&hb, &off, false);
     assert!((off_in - rho).abs() < 1e-4, "visibility off inside: {off_in}");
+    // Glossy PRT on the same two-sided bake: kd × diffuse uses the back sides' radiance at back
+    // hits (kd 1, ks 0 is the diffuse image), and the lobe about the flipped normal inside sees the
+    // wall and the hole: between 0 and the unit light, never black.
+    let og = BakeOptions { lmax: 2, mode: Mode::Shadowed, samples: 64, glossy: true, glossy_samples: Some(256), albedo: Albedo::Constant(vec![rho as f32]), backfaces: BackFaces::TwoSided, ..Default::default() };
+    let g = bake(&s.mesh, s.tracer.as_ref(), &og, &Silent).unwrap().prt;
+    let kd_only = render_glossy(&hb, &s.mesh, &g, &light, 8.0, 1.0, 0.0).unwrap();
+    assert_eq!(kd_only.data(), render_diffuse(&hb, &s.mesh, &g, &light).unwrap().data());
+    let lobe = render_glossy(&hb, &s.mesh, &g, &light, 8.0, 0.0, 1.0).unwrap();
+    let (lobe_in, _) = mean_over(&hb, &lobe, false);
+    assert!(lobe_in > 0.05 && lobe_in < 1.0, "glossy lobe inside: {lobe_in}");
 }
