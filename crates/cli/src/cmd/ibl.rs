@@ -32,9 +32,11 @@ pub enum KtxTexel {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum MethodArg {
-    /// SH convolution where its estimated error is within target, filtered importance sampling elsewhere.
+    /// SH convolution where its estimated error is within target, filtered quadrature elsewhere.
     Auto,
-    /// Filtered importance sampling for every mip.
+    /// Filtered polar quadrature of the lobe for every mip.
+    Quadrature,
+    /// Křivánek–Colbert filtered importance sampling (--samples per texel) for every mip.
     Sampling,
     /// Plain importance sampling of the full-resolution source (benchmark baseline).
     Plain,
@@ -46,7 +48,7 @@ pub enum MethodArg {
 /// k/(M−1), α = roughness²; mip 0 is the map itself), the DFG table (A, B for F0·A + B with
 /// Smith's height-correlated G; texel (i, j) at n·v = (i+½)/W, roughness = (j+½)/H) and the
 /// irradiance SH (irradiance.json, E_lm = Â_l L_lm, lmax 2). Blurry mips come from the map's SH
-/// convolved with the lobe (frequency space), sharp ones from filtered importance sampling;
+/// convolved with the lobe (frequency space), sharp ones from a filtered quadrature of the lobe;
 /// each mip's choice and time are printed to stderr. Faces are +X −X +Y −Y +Z −Z in the
 /// OpenGL/KTX orientation in shlight's frame, except in the glTF document (see docs/formats.md,
 /// "Image-based lighting").
@@ -76,7 +78,7 @@ pub struct Args {
     /// Size of the DFG table (square).
     #[arg(long, default_value_t = dfg::DEFAULT_SIZE)]
     pub dfg_size: usize,
-    /// Importance samples per texel (filtered sampling).
+    /// Importance samples per texel of --method sampling.
     #[arg(long, default_value_t = ibl::DEFAULT_SAMPLES)]
     pub samples: u32,
     /// Face size of the source cube the samples read (a power of two >= --size).
@@ -100,8 +102,11 @@ pub fn run(a: Args) -> Result<()> {
     if a.ktx2_texel.is_some() && !a.format.contains(&Format::Ktx2) {
         return Err(usage!("--ktx2-texel applies to --format ktx2 only"));
     }
-    if a.samples != ibl::DEFAULT_SAMPLES && a.method == MethodArg::Plain {
-        return Err(usage!("--samples is not used by --method plain (it takes --plain-samples)"));
+    if a.samples != ibl::DEFAULT_SAMPLES && a.method != MethodArg::Sampling {
+        return Err(usage!("--samples is used by --method sampling only (--method plain takes --plain-samples)"));
+    }
+    if a.plain_samples != 2048 && a.method != MethodArg::Plain {
+        return Err(usage!("--plain-samples is used by --method plain only"));
     }
     if a.dfg_size == 0 || a.dfg_size > 1024 {
         return Err(usage!("--dfg-size must be 1..=1024, got {}", a.dfg_size));
@@ -119,6 +124,7 @@ pub fn run(a: Args) -> Result<()> {
     opts.plain_samples = a.plain_samples;
     opts.choice = match a.method {
         MethodArg::Auto => Choice::Auto,
+        MethodArg::Quadrature => Choice::Quadrature,
         MethodArg::Sampling => Choice::Sampling,
         MethodArg::Plain => Choice::Plain,
     };
