@@ -561,9 +561,10 @@ impl AngularDirSeries {
 /// `Σ_k c_k ρ^k`, `c_k = (−1)^k π^(2k+2)/(2k+1)!`, `ρ = u² + v²`, and
 /// `∫∫ (u²+v²)^k = Σ_m C(k,m) U_m V_(k−m)` with the moments `U_m = ∫ u^(2m) du`,
 /// `V_n = ∫ v^(2n) dv` over the texel's sides. So the solid angle is `Σ_m U_m b_m` with
-/// `b_m = Σ_n c_(m+n) C(m+n, m) V_n` fixed along a row ([`AngularRow::new`]).
+/// `b_m = Σ_n c_(m+n) C(m+n, m) V_n` fixed along a row ([`AngularRow::new`]), evaluated as
+/// the difference of an antiderivative at the texel's edges ([`AngularRow::antiderivative`]).
 struct AngularRow {
-    /// `b_m / (2m+1)`: the column sum is `Σ_m b'_m (u1^(2m+1) − u0^(2m+1))`.
+    /// `b'_m = b_m / (2m+1)`: the column integral is `Σ_m b'_m (u1^(2m+1) − u0^(2m+1))`.
     b: [f64; DISC_SERIES_TERMS],
 }
 
@@ -595,17 +596,16 @@ impl AngularRow {
         }
         AngularRow { b }
     }
-    #[inline]
-    fn texel(&self, u0: f64, u1: f64) -> f64 {
-        let (q0, q1) = (u0 * u0, u1 * u1);
-        let (mut p0, mut p1) = (u0, u1);
+    /// `F(u) = Σ_m b'_m u^(2m+1)` (Horner in u²): the antiderivative along the row, so that a
+    /// texel's solid angle is `F(u1) − F(u0)`, one evaluation per column edge.
+    #[inline(always)]
+    fn antiderivative(&self, u: f64) -> f64 {
+        let q = u * u;
         let mut s = 0.0;
-        for bm in &self.b {
-            s += bm * (p1 - p0);
-            p0 *= q0;
-            p1 *= q1;
+        for bm in self.b.iter().rev() {
+            s = s * q + bm;
         }
-        s
+        u * s
     }
 }
 
@@ -621,10 +621,21 @@ fn has_avx2_fma() -> bool {
 #[inline(always)]
 fn angular_row_series(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
     let series = AngularDirSeries::get();
-    for (x, (wo, d)) in weights.iter_mut().zip(dirs.iter_mut()).enumerate() {
-        let u0 = u_edge0 + x as f64 * du;
-        *wo = row.texel(u0, u0 + du);
-        *d = series.dir((x as f64 + 0.5 - half) / half, v);
+    let w = weights.len();
+    // F at the w + 1 column edges, then differences (the cancellation costs ~eps/h relative,
+    // as the per-term differences of the moments did).
+    let edges: Vec<f64> = (0..=w).map(|k| row.antiderivative(u_edge0 + k as f64 * du)).collect();
+    for (wo, e) in weights.iter_mut().zip(edges.windows(2)) {
+        *wo = e[1] - e[0];
+    }
+    // Directions: column w−1−x has −u (exactly) and the same series values; evaluate the right
+    // half (and the middle column of an odd width) and mirror.
+    let right = w / 2;
+    for x in right..w {
+        let u = (x as f64 + 0.5 - half) / half;
+        let d = series.dir(u, v);
+        dirs[x] = d;
+        dirs[w - 1 - x] = [-d[0], d[1], d[2]];
     }
 }
 
