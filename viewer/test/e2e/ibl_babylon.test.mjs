@@ -151,3 +151,29 @@ test("Babylon.js loads the document and lights a glTF normal as shlight does (de
   }
   assert.ok(mirroredWorst > 1e-2, `the frame matters: ${mirroredWorst}`);
 });
+
+test("in a right-handed Babylon scene the same document with rotation [0, 1, 0, 0] lights as shlight does", async (t) => {
+  const saved = gltf.extensions.EXT_lights_image_based.lights[0].rotation;
+  gltf.extensions.EXT_lights_image_based.lights[0].rotation = [0, 1, 0, 0];
+  try {
+    const { scene, container, uploads } = await loadInBabylon(true);
+    assert.equal(scene.useRightHandedSystem, true);
+    const up = uploads[0];
+    const content = container.transformNodes.find((m) => m.name === 'content') ?? container.meshes.find((m) => m.name === 'content');
+    const world = content.computeWorldMatrix(true);
+    const reflection = up.texture.getReflectionTextureMatrix();
+    let worst = 0;
+    for (const n of normals) {
+      const nw = Vector3.TransformNormal(new Vector3(...n), world).normalize();
+      const d = Vector3.TransformNormal(nw, reflection);
+      d.z *= -1; // REFLECTIONMAP_OPPOSITEZ: set for a cube texture in a right-handed scene
+      const got = babylonIrradiance(up.texture.sphericalPolynomial, d);
+      const want = shlightIrradiance(n);
+      for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(got[k] - want[k]) / Math.abs(want[k]));
+    }
+    t.diagnostic(`largest relative difference: ${worst.toExponential(2)}`);
+    assert.ok(worst < 1e-4, `largest relative difference ${worst}`);
+  } finally {
+    gltf.extensions.EXT_lights_image_based.lights[0].rotation = saved;
+  }
+});
