@@ -13,6 +13,11 @@
 //!
 //! in glTF's frame (right-handed, +y up, the frame of the extension's cube faces), which is ours:
 //! no axis change. `rotation` is written as the identity and `intensity` as 1.
+//!
+//! [`export`] writes a fragment without the required `specularImages`; [`ibl_document`] writes
+//! the complete document (`shlight ibl --format gltf`), in the frame Babylon's default
+//! left-handed scene needs: the lighting mirrored in x (see [`babylon_irradiance_rows`] and
+//! `docs/formats.md`, "Image-based lighting").
 use crate::convention::{ahat, condon_shortley_sign, reflect_x_sign};
 use crate::json::{self, num, obj, to_pretty, val, J};
 use crate::ExportError;

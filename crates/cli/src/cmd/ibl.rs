@@ -138,7 +138,7 @@ pub fn run(a: Args) -> Result<()> {
             (None, Some(e)) => format!(" (SH estimate {:.2} % over target)", 100.0 * e),
             _ => String::new(),
         };
-        eprintln!("shlight: mip {k}: {0}x{0}, roughness {1:.3}: {2}{detail}", l.size(), l.roughness, l.method.name());
+        eprintln!("shlight: mip {k}: {0}x{0}, roughness {1:.3}: {2}{detail}, {3:.3} s", l.size(), l.roughness, l.method.name(), l.seconds);
     }
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let err = |e: shlight_export::ExportError| anyhow!("{name}: {e}");

@@ -11,15 +11,19 @@
 //! * **SH** (frequency space, Ramamoorthi & Hanrahan): `P_lm = f_l L_lm`, the radiance projected
 //!   once to [`PrefilterOptions::sh_lmax`], truncated at the smallest band that meets
 //!   [`PrefilterOptions::sh_target`] by the error estimate below, evaluated per texel.
-//! * **Filtered importance sampling** (Křivánek & Colbert 2008): `samples` Hammersley samples of
-//!   the lobe, each looked up in a box-filtered mip pyramid of the source cube at the level whose
-//!   texel solid angle matches the sample's `1/(N pdf)` (`lod = ½ log2(Ω_s/Ω_p) + 1`),
-//!   trilinearly.
+//! * **Filtered quadrature** ([`Pyramid::quadrature`]): rings of the lobe at its mass
+//!   quantiles (at most 0.07 rad wide), each cut into at most 64 cells, one look-up per cell in a
+//!   box-filtered mip pyramid of the source cube at the level whose texel spans the cell,
+//!   trilinearly. Used for the sharp mips, where the SH series would need hundreds of bands.
+//!
+//! [`Choice::Sampling`] is Křivánek & Colbert's filtered importance sampling (Hammersley GGX
+//! samples, each read at `lod = ½ log2(Ω_s/Ω_p) + 1`) and [`Choice::Plain`] plain importance
+//! sampling of level 0; both were measured against brute force and miss 1 % (docs/formats.md).
 //!
 //! The SH error estimate is the relative RMS of the dropped bands of the prefiltered map,
 //! `sqrt(Σ_{l>L} f_l² e_l / Σ_l f_l² e_l)`, with `e_l` the lighting's band energy (summed over
 //! channels) up to the projection order and extrapolated as `e_P (P/l)²` beyond (a natural-image
-//! spectrum). SH is used where that estimate is within target; sampling otherwise.
+//! spectrum). SH is used where that estimate is within target, the filtered quadrature otherwise.
 pub mod dfg;
 pub mod ggx;
 pub mod output;
@@ -156,6 +160,8 @@ pub struct Level {
     pub sh_estimate: Option<f64>,
     /// Six faces, `+X −X +Y −Y +Z −Z`, OpenGL/KTX orientation, linear radiance.
     pub faces: Vec<Image>,
+    /// Wall-clock seconds this mip took (the shared projection and pyramid not included).
+    pub seconds: f64,
 }
 
 impl Level {
@@ -204,20 +210,22 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
     for k in 0..opts.levels {
         let n = (opts.size >> k).max(1);
         let roughness = opts.roughness(k);
+        let started = std::time::Instant::now();
         if k == 0 {
             let faces = resample(map, Layout::Faces, opts.size, opts.size, 4).map_err(err)?.into_images();
-            levels.push(Level { roughness, method: Method::Source, sh_lmax: None, sh_estimate: None, faces });
+            levels.push(Level { roughness, method: Method::Source, sh_lmax: None, sh_estimate: None, faces, seconds: started.elapsed().as_secs_f64() });
             continue;
         }
         let alpha = ggx::alpha_of_roughness(roughness);
         let pyramid = pyramid.as_ref().expect("built for levels > 1");
-        let level = match opts.choice {
+        let mut level = match opts.choice {
             Choice::Plain => Level {
                 roughness,
                 method: Method::PlainSampling,
                 sh_lmax: None,
                 sh_estimate: None,
                 faces: pyramid.sample(n, alpha, opts.plain_samples, None),
+                seconds: 0.0,
             },
             Choice::Quadrature => Level {
                 roughness,
@@ -225,6 +233,7 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
                 sh_lmax: None,
                 sh_estimate: None,
                 faces: pyramid.quadrature(n, alpha, opts.rings),
+                seconds: 0.0,
             },
             Choice::Sampling => Level {
                 roughness,
@@ -232,12 +241,13 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
                 sh_lmax: None,
                 sh_estimate: None,
                 faces: pyramid.sample(n, alpha, opts.samples, Some(opts.lod_bias)),
+                seconds: 0.0,
             },
             Choice::Auto => {
                 let factors = ggx::zonal_factors(alpha, 8 * opts.sh_lmax.max(2));
                 let (lmax, estimate) = choose_band(&factors, &energy, opts.sh_lmax, opts.sh_target);
                 if estimate <= opts.sh_target {
-                    Level { roughness, method: Method::Sh, sh_lmax: Some(lmax), sh_estimate: Some(estimate), faces: sh_faces(&radiance_sh, &factors, lmax, n)? }
+                    Level { roughness, method: Method::Sh, sh_lmax: Some(lmax), sh_estimate: Some(estimate), faces: sh_faces(&radiance_sh, &factors, lmax, n)?, seconds: 0.0 }
                 } else {
                     Level {
                         roughness,
@@ -245,10 +255,12 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
                         sh_lmax: None,
                         sh_estimate: Some(estimate),
                         faces: pyramid.quadrature(n, alpha, opts.rings),
+                seconds: 0.0,
                     }
                 }
             }
         };
+        level.seconds = started.elapsed().as_secs_f64();
         levels.push(level);
     }
     Ok(Chain { levels, radiance_sh })
