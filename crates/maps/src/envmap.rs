@@ -538,7 +538,7 @@ impl AngularDirSeries {
         SERIES.get_or_init(Self::new)
     }
     fn new() -> Self {
-        let sign = |k: usize| if k % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = |k: usize| if k.is_multiple_of(2) { 1.0 } else { -1.0 };
         AngularDirSeries {
             sinc: std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32 + 1, 2 * k as u32 + 1)),
             cos: std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32, 2 * k as u32)),
@@ -573,7 +573,7 @@ impl AngularRow {
         const K: usize = DISC_SERIES_TERMS;
         static JACOBIAN: std::sync::OnceLock<[f64; K]> = std::sync::OnceLock::new();
         let c = JACOBIAN.get_or_init(|| {
-            let sign = |k: usize| if k % 2 == 0 { 1.0 } else { -1.0 };
+            let sign = |k: usize| if k.is_multiple_of(2) { 1.0 } else { -1.0 };
             std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32 + 2, 2 * k as u32 + 1))
         });
         // V_n = (v1^(2n+1) − v0^(2n+1)) / (2n+1).
