@@ -89,11 +89,15 @@ def test_transfer_arrays_are_read_only_views_with_the_documented_shapes(glossy_p
         assert not a.flags.writeable
         with pytest.raises(ValueError):
             a[0] = 1.0
-    # The file's bytes, in order: diffuse, normals, glossy after the 128-byte header.
+    # The file's bytes, in order: diffuse, normals, glossy after the 128-byte header, then (the
+    # default two-sided bake) the back sides' diffuse block last (docs/formats.md).
     raw = np.frombuffer(t.to_bytes()[128:], dtype="<f4")
     assert np.array_equal(raw[: d.size], d.ravel())
     assert np.array_equal(raw[d.size : d.size + nrm.size], nrm.ravel())
-    assert np.array_equal(raw[d.size + nrm.size :], g.ravel())
+    end = d.size + nrm.size + g.size
+    assert np.array_equal(raw[d.size + nrm.size : end], g.ravel())
+    assert t.backfaces == "two-sided" and raw.size == end + t.back_diffuse.size
+    assert np.array_equal(raw[end:], t.back_diffuse.ravel())
     # Self-shadowed glossy matrices are symmetric; unit normals equal the mesh's.
     assert np.array_equal(g[7, 0], g[7, 0].T)
     assert np.allclose(np.linalg.norm(nrm, axis=1), 1.0, atol=1e-6)

@@ -17,6 +17,7 @@ use shlight_transfer::cpca::{self, CpcaFile, CpcaOptions};
 use shlight_transfer::export::{check_mesh, read_transfer_glb};
 use shlight_transfer::format::{FLAG_MESH_ALBEDO, FLAG_WELDED};
 use shlight_transfer::progress::{Progress, Silent, TerminalBar};
+use shlight_transfer::format::BackFaces;
 use shlight_transfer::{bake, Albedo, BakeOptions, Mode, PrtFile};
 use shlight_view::scene::{Scene, SceneFiles, SceneGlossy, SceneLight, SceneMesh, SceneShrm, SceneTransfer};
 use std::io::Write;
@@ -189,11 +190,11 @@ fn transfers_of_prt(prt: &PrtFile) -> Transfers {
         ..Default::default()
     };
     match h.mode {
-        Mode::Unshadowed => t.unshadowed = Some(prt.diffuse.clone()),
-        Mode::Shadowed => t.shadowed = Some(prt.diffuse.clone()),
+        Mode::Unshadowed => t.unshadowed = Some(prt.front_diffuse().to_vec()),
+        Mode::Shadowed => t.shadowed = Some(prt.front_diffuse().to_vec()),
         // The total transfer, bounces not separated: one "bounce" layer with no shadowed layer,
         // so the viewer's interreflected sum (shadowed + Σ bounces) is the total.
-        Mode::Interreflected => t.bounces = vec![prt.diffuse.clone()],
+        Mode::Interreflected => t.bounces = vec![prt.front_diffuse().to_vec()],
     }
     t
 }
@@ -351,10 +352,28 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
         };
         let t = Instant::now();
         let (mode, bounces) = if o.bounces > 0 { (Mode::Interreflected, o.bounces) } else { (Mode::Shadowed, 0) };
-        let bo = BakeOptions { lmax: o.lmax, mode, bounces, samples: o.samples, albedo: albedo.clone(), seed: o.seed, keep_bounces: true, welded: o.weld, ..Default::default() };
+        // Two-sided, as `shlight prt bake` and `shlight render` bake by default, so the viewer's
+        // front sides are the CLI's; the scene carries the front sides only (each result holds
+        // the front block, then the back block).
+        let bo = BakeOptions {
+            lmax: o.lmax,
+            mode,
+            bounces,
+            samples: o.samples,
+            albedo: albedo.clone(),
+            seed: o.seed,
+            keep_bounces: true,
+            welded: o.weld,
+            backfaces: BackFaces::TwoSided,
+            ..Default::default()
+        };
         let r = run_bake(&mesh, tracer, &bo, quiet).map_err(|e| anyhow!("{}: {e}", o.input.display()))?;
-        let mut kept = r.bounce_transfer;
-        let shadowed = if kept.is_empty() { r.prt.diffuse } else { kept.remove(0) };
+        let front = r.prt.front_diffuse().len();
+        let mut kept: Vec<Vec<f32>> = r.bounce_transfer.into_iter().map(|mut t| {
+            t.truncate(front);
+            t
+        }).collect();
+        let shadowed = if kept.is_empty() { r.prt.front_diffuse().to_vec() } else { kept.remove(0) };
         let ub = BakeOptions { lmax: o.lmax, mode: Mode::Unshadowed, albedo, ..Default::default() };
         let u = run_bake(&mesh, tracer, &ub, true).map_err(|e| anyhow!("{}: {e}", o.input.display()))?;
         let msg = format!(
