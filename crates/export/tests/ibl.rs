@@ -293,3 +293,42 @@ fn measure_methods() {
         show(&format!("plain sampling {samples}"), chain_errors_with(Choice::Plain, |o| o.plain_samples = samples));
     }
 }
+
+/// The glTF document's faces hold the x-mirrored map: slot f, texel (x, y) of mip k decodes (RGBD)
+/// to our mip k at the mirror image (−d_x, d_y, d_z) of the slot's OpenGL direction d.
+#[test]
+fn gltf_faces_hold_the_map_mirrored_in_x() {
+    let map = grace_small();
+    let mut opts = PrefilterOptions::new(8, &map);
+    opts.levels = 2;
+    let chain = ibl::prefilter(&map, &opts).unwrap();
+    let doc = shlight_export::gltf::ibl_document(&chain, "t", "ibl").unwrap();
+    let json: serde_json::Value = serde_json::from_str(&doc.gltf).unwrap();
+    let slots = json["extensions"]["EXT_lights_image_based"]["lights"][0]["specularImages"].clone();
+    for (k, level) in chain.levels.iter().enumerate() {
+        let n = level.size();
+        for f in 0..6 {
+            let index = slots[k][f].as_u64().unwrap() as usize;
+            let uri = json["images"][index]["uri"].as_str().unwrap();
+            let bytes = &doc.images.iter().find(|(name, _)| name == uri).unwrap().1;
+            let mut reader = png::Decoder::new(std::io::Cursor::new(bytes)).read_info().unwrap();
+            let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+            reader.next_frame(&mut buf).unwrap();
+            for y in 0..n {
+                for x in 0..n {
+                    let (s, t) = (2.0 * (x as f64 + 0.5) / n as f64 - 1.0, 2.0 * (y as f64 + 0.5) / n as f64 - 1.0);
+                    let d = shlight_maps::CubeFace::ALL[f].dir(s, t);
+                    let (face, s2, t2) = shlight_maps::CubeFace::from_dir([-d[0], d[1], d[2]]);
+                    let (x2, y2) = (((s2 + 1.0) * 0.5 * n as f64 - 0.5).round() as usize, ((t2 + 1.0) * 0.5 * n as f64 - 0.5).round() as usize);
+                    let want = level.faces[face as usize].get(x2, y2);
+                    let p = &buf[4 * (y * n + x)..4 * (y * n + x) + 4];
+                    let got = shlight_export::rgbd::decode_texel([p[0], p[1], p[2], p[3]]);
+                    let peak = want[0].max(want[1]).max(want[2]);
+                    for c in 0..3 {
+                        assert!((got[c] - want[c]).abs() <= 0.03 * peak + 1e-4, "mip {k} slot {f} ({x}, {y}) channel {c}: {} vs {}", got[c], want[c]);
+                    }
+                }
+            }
+        }
+    }
+}
