@@ -544,13 +544,18 @@ impl AngularDirSeries {
             cos: std::array::from_fn(|k| sign(k) * pi_pow_over_factorial(2 * k as i32, 2 * k as u32)),
         }
     }
-    #[inline]
-    fn dir(&self, u: f64, v: f64) -> [f64; 3] {
+    /// With `FMA` the Horner steps are fused multiply-adds (only where the CPU has them: the
+    /// portable `mul_add` is a library call).
+    #[inline(always)]
+    fn dir<const FMA: bool>(&self, u: f64, v: f64) -> [f64; 3] {
         let rho = u * u + v * v;
-        let (mut s, mut c) = (0.0, 0.0);
+        let (mut s, mut c) = (0.0f64, 0.0f64);
         for k in (0..DISC_SERIES_TERMS).rev() {
-            s = s * rho + self.sinc[k];
-            c = c * rho + self.cos[k];
+            (s, c) = if FMA {
+                (s.mul_add(rho, self.sinc[k]), c.mul_add(rho, self.cos[k]))
+            } else {
+                (s * rho + self.sinc[k], c * rho + self.cos[k])
+            };
         }
         [u * s, v * s, c]
     }
@@ -599,11 +604,11 @@ impl AngularRow {
     /// `F(u) = Σ_m b'_m u^(2m+1)` (Horner in u²): the antiderivative along the row, so that a
     /// texel's solid angle is `F(u1) − F(u0)`, one evaluation per column edge.
     #[inline(always)]
-    fn antiderivative(&self, u: f64) -> f64 {
+    fn antiderivative<const FMA: bool>(&self, u: f64) -> f64 {
         let q = u * u;
-        let mut s = 0.0;
-        for bm in self.b.iter().rev() {
-            s = s * q + bm;
+        let mut s = 0.0f64;
+        for &bm in self.b.iter().rev() {
+            s = if FMA { s.mul_add(q, bm) } else { s * q + bm };
         }
         u * s
     }
@@ -619,22 +624,28 @@ fn has_avx2_fma() -> bool {
 /// The series solid angle and direction of every texel of an angular-map row (texels outside
 /// the disc or cut by the rim get values their caller replaces).
 #[inline(always)]
-fn angular_row_series(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
+fn angular_row_series<const FMA: bool>(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
     let series = AngularDirSeries::get();
     let w = weights.len();
     // F at the w + 1 column edges, then differences (the cancellation costs ~eps/h relative,
     // as the per-term differences of the moments did).
-    let edges: Vec<f64> = (0..=w).map(|k| row.antiderivative(u_edge0 + k as f64 * du)).collect();
+    // A plain indexed loop (not an iterator's collect, which is a separate function compiled
+    // without this function's AVX2/FMA): the edges' Horner chains vectorize.
+    let mut edges = vec![0.0; w + 1];
+    for (k, e) in edges.iter_mut().enumerate() {
+        *e = row.antiderivative::<FMA>(u_edge0 + k as f64 * du);
+    }
     for (wo, e) in weights.iter_mut().zip(edges.windows(2)) {
         *wo = e[1] - e[0];
     }
     // Directions: column w−1−x has −u (exactly) and the same series values; evaluate the right
     // half (and the middle column of an odd width) and mirror.
     let right = w / 2;
+    for (x, d) in dirs.iter_mut().enumerate().skip(right) {
+        *d = series.dir::<FMA>((x as f64 + 0.5 - half) / half, v);
+    }
     for x in right..w {
-        let u = (x as f64 + 0.5 - half) / half;
-        let d = series.dir(u, v);
-        dirs[x] = d;
+        let d = dirs[x];
         dirs[w - 1 - x] = [-d[0], d[1], d[2]];
     }
 }
@@ -644,7 +655,7 @@ fn angular_row_series(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn angular_row_series_avx2(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
-    angular_row_series(row, u_edge0, du, half, v, weights, dirs)
+    angular_row_series::<true>(row, u_edge0, du, half, v, weights, dirs)
 }
 
 /// The columns of row `i` of a `w×w` disc map that may be slivers ([`disc_sliver`]): those
@@ -699,10 +710,10 @@ fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [[f64; 3]], 
             // SAFETY: the CPU has AVX2 and FMA (checked at run time).
             unsafe { angular_row_series_avx2(&row, u_edge0, du, half, v, weights, dirs) };
         } else {
-            angular_row_series(&row, u_edge0, du, half, v, weights, dirs);
+            angular_row_series::<false>(&row, u_edge0, du, half, v, weights, dirs);
         }
         #[cfg(not(target_arch = "x86_64"))]
-        angular_row_series(&row, u_edge0, du, half, v, weights, dirs);
+        angular_row_series::<false>(&row, u_edge0, du, half, v, weights, dirs);
     } else {
         for (x, (wo, d)) in weights.iter_mut().zip(dirs.iter_mut()).enumerate() {
             let u0 = u_edge0 + x as f64 * du;
