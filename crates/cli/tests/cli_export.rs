@@ -39,7 +39,12 @@ fn every_target_to_stdout_and_file_roundtrips() {
     for t in Target::ALL {
         let o = shlight(&["export", input.to_str().unwrap(), "--to", t.name()]);
         assert!(o.status.success(), "{t}: {}", stderr(&o));
-        assert!(stderr(&o).is_empty(), "{t}: unexpected notes {}", stderr(&o));
+        // glTF alone says it is a fragment and points to `shlight ibl`; nothing else has notes.
+        if t == Target::Gltf {
+            assert!(stderr(&o).contains("shlight ibl") && stderr(&o).contains("specularImages"), "{t}: {}", stderr(&o));
+        } else {
+            assert!(stderr(&o).is_empty(), "{t}: unexpected notes {}", stderr(&o));
+        }
         let back = import(t, &stdout(&o)).unwrap_or_else(|e| panic!("{t}: {e}"));
         assert!(close(&back, c.as_slice()), "{t}");
         // -o writes the same bytes atomically.

@@ -74,7 +74,9 @@ enum TargetArg {
     Threejs,
     /// three.js ES module: `new LightProbe(new SphericalHarmonics3().fromArray([...]))`, default export.
     ThreejsModule,
-    /// glTF EXT_lights_image_based light (irradianceCoefficients: irradiance, Condon–Shortley basis).
+    /// glTF EXT_lights_image_based light object only (irradianceCoefficients: irradiance,
+    /// Condon–Shortley basis), to paste into a document; `shlight ibl MAP -o DIR --format gltf`
+    /// writes a complete, loadable document with the specular images.
     Gltf,
     /// Unity SphericalHarmonicsL2 sh[rgb, 9] and unity_SHAr..unity_SHC (ShadeSH9 = E/π, frame per --unity-import).
     Unity,
@@ -183,6 +185,11 @@ pub fn run(a: Args) -> Result<()> {
     let out = export(target, &file, &opts).map_err(|e| anyhow!("{}: {e}", a.input.display()))?;
     for n in &out.notes {
         eprintln!("shlight: note: {}: {n}", a.input.display());
+    }
+    if matches!(target, Target::Gltf) {
+        eprintln!(
+            "shlight: note: this is the light object alone, without the specularImages the extension requires (Babylon.js refuses a document without them); `shlight ibl MAP -o DIR --format gltf` writes a complete document from the map"
+        );
     }
     write_output(a.output.as_deref(), out.text.as_bytes())
 }
