@@ -124,17 +124,21 @@ impl PerspectiveCamera {
         out
     }
 
-    /// `eye,target,up,fov` as written on the command line.
+    /// `eye,target,up,fov` as written on the command line, every number in the shortest form
+    /// that reads back to the same f64, so that pasting the spec back as `--camera` gives this
+    /// camera bit for bit (and the same image).
     pub fn spec(&self) -> String {
         let f = |a: [f64; 3]| format!("{},{},{}", fmt_num(a[0]), fmt_num(a[1]), fmt_num(a[2]));
         format!("{},{},{},{}", f(self.eye), f(self.target), f(self.up), fmt_num(self.fov))
     }
 }
 
+/// Rust's shortest round-trip decimal form (`0.1`, `1e-7`), with −0 written 0.
 fn fmt_num(x: f64) -> String {
-    let s = format!("{x:.5}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.to_string() }
+    if x == 0.0 {
+        return "0".into();
+    }
+    format!("{x}")
 }
 
 /// Parse `ex,ey,ez,tx,ty,tz,ux,uy,uz,fov` (ten numbers; fov vertical, degrees).
@@ -215,5 +219,16 @@ mod tests {
         assert!(PerspectiveCamera::new(0, 10, [0.0; 3], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0], 30.0).is_err());
         let c = parse_camera("0,0,5,0,0,0,0,1,0,30", 10, 10).unwrap();
         assert_eq!(c.spec(), "0,0,5,0,0,0,0,1,0,30");
+    }
+
+    /// The printed spec of a default framing, parsed back, is the same camera bit for bit.
+    #[test]
+    fn the_printed_spec_reads_back_to_the_same_camera() {
+        let b = Bounds { min: [-0.0945716, 0.0333891, -0.0618736], max: [0.0609346, 0.186643, 0.0586895] };
+        let c = PerspectiveCamera::framing(&b, 640, 480).unwrap();
+        let back = parse_camera(&c.spec(), 640, 480).unwrap();
+        assert_eq!((back.eye, back.target, back.up, back.fov), (c.eye, c.target, c.up, c.fov), "{}", c.spec());
+        assert_eq!(back.dirs(), c.dirs());
+        assert_eq!(parse_camera("-0,0,5,0,0,0,0,1,0,30", 4, 4).unwrap().spec(), "0,0,5,0,0,0,0,1,0,30");
     }
 }
