@@ -13,7 +13,7 @@ set -euo pipefail
 W=${1:-/tmp/shlight-projection-io}
 mkdir -p "$W"
 PY=.venv/bin/python; [ -x "$PY" ] || PY=python3
-cargo build --release -q -p shlight -p shlight-maps --examples 2>/dev/null || cargo build --release -q -p shlight
+cargo build --release -q -p shlight
 cargo build --release -q -p shlight-maps --example bench_layouts --example bench_read
 S=target/release/shlight
 [ -f "$W/big.pfm" ] || $S convert data/probes/probulator_grace_latlong.hdr --to latlong --size 4096x2048 --supersample 1 -o "$W/big.pfm"
