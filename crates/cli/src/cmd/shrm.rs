@@ -144,13 +144,18 @@ The reference sums BRDF × radiance over every texel of the map as given (as `sh
 --env-size N resamples the map to lat-long 2N×N first, for speed (a 1000×1000 probe has 785 000 texels),\n\
 and the difference then includes that resampling.")]
 struct SphereArgs {
+    /// The reflection map (.shrm, from `shlight shrm build`).
     shrm: PathBuf,
     /// Environment map for the reference (the one the map was built from).
     #[arg(long)]
     map: Option<PathBuf>,
+    /// Layout of --map: angular, mirrorball, vcross, hcross, faces, latlong (default: from its
+    /// aspect ratio).
     #[arg(long)]
     layout: Option<String>,
-    #[arg(long, default_value = "shrm")]
+    /// What to draw: shrm, reference (brute force, needs --map), diff (|shrm − reference| ×
+    /// --gain) or panel (the three side by side).
+    #[arg(long, default_value = "shrm", value_parser = ["shrm", "reference", "diff", "panel"])]
     what: String,
     /// Image size in pixels (square).
     #[arg(long, default_value_t = 256)]
@@ -168,11 +173,13 @@ struct SphereArgs {
     /// PNG exposure in stops (default: the map's mean radiance maps to 0.4).
     #[arg(long, allow_hyphen_values = true)]
     exposure: Option<f32>,
+    /// PNG tone map: clamp, reinhard or aces.
     #[arg(long, default_value = "clamp")]
     tone_map: String,
     /// Print the relative RMS and max difference against the reference as JSON on stdout.
     #[arg(long)]
     stats: bool,
+    /// Output image (.png, .hdr, .exr, .pfm).
     #[arg(short, long)]
     output: PathBuf,
 }
@@ -311,7 +318,7 @@ fn run_eval(a: EvalArgs) -> Result<()> {
     if let Some(mp) = &a.brute_force {
         let brdf = header_brdf(&shrm, &a.shrm)?;
         let env = reference_env(mp, a.layout.as_deref(), None)?;
-        let bf = brute_force_many(&brdf, &env, &pairs);
+        let bf = brute_force_with_bar(&brdf, &env, &pairs);
         let rel: Vec<f64> = values
             .iter()
             .zip(&bf)
@@ -393,7 +400,7 @@ fn run_sphere(a: SphereArgs) -> Result<()> {
         let env = reference_env(a.map.as_ref().expect("checked"), a.layout.as_deref(), a.env_size)?;
         let pairs: Vec<([f64; 3], [f64; 3])> = g.points.iter().map(|p| (p.normal, p.view)).collect();
         let t1 = Instant::now();
-        let bf = brute_force_many(&brdf, &env, &pairs);
+        let bf = brute_force_with_bar(&brdf, &env, &pairs);
         eprintln!("shrm: {} pixels shaded in {shade_secs:.3} s; brute force over {} texels in {:.2} s", pairs.len(), env.len(), t1.elapsed().as_secs_f64());
         let colours: Vec<[f32; 3]> = bf.iter().map(|c| [c[0] as f32, c[1] as f32, c[2] as f32]).collect();
         let r = g.compose(&colours).map_err(|e| anyhow!("{e}"))?;
@@ -481,4 +488,19 @@ fn run_export(a: ExportArgs) -> Result<()> {
     out.commit()?;
     eprintln!("shrm: wrote {} files", files.len());
     Ok(())
+}
+
+/// The brute-force prefilter at every `(normal, view)` pair (texels × pairs: seconds to minutes),
+/// in slices of pairs so that a bar on a terminal shows how far it has got.
+fn brute_force_with_bar(brdf: &shlight_glossy::Brdf, env: &Environment, pairs: &[([f64; 3], [f64; 3])]) -> Vec<[f64; 3]> {
+    use shlight_transfer::progress::{Progress, TerminalBar};
+    let bar = TerminalBar::new(false);
+    bar.stage("brute force", pairs.len() as u64, "pixels");
+    let mut out = Vec::with_capacity(pairs.len());
+    for part in pairs.chunks(2048) {
+        out.extend(brute_force_many(brdf, env, part));
+        bar.advance(part.len() as u64);
+    }
+    bar.finish_stage();
+    out
 }
