@@ -215,7 +215,7 @@ pub struct Args {
     /// Seed of the bake's directions and of the path tracer.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Reference: samples (paths) per pixel.
+    /// Reference: samples (paths) per pixel. Default 64.
     #[arg(long)]
     spp: Option<usize>,
     /// Reference: how each path vertex gathers light: mis (cosine-weighted continuation plus a
@@ -236,7 +236,7 @@ pub struct Args {
     #[arg(long, value_enum)]
     visibility: Option<VisibilityKind>,
     /// Glossy: exponent of the normalized Phong lobe (s+1)/(2π) cos^s (reference: the same lobe
-    /// at the primary hits, to compare with glossy PRT).
+    /// at the primary hits, to compare with glossy PRT). Default 16 in mode glossy.
     #[arg(long)]
     phong: Option<f64>,
     /// Glossy: weight of the diffuse PRT term (reference: of a Lambertian lobe of the albedo).
