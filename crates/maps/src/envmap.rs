@@ -841,6 +841,34 @@ mod tests {
     }
 
     #[test]
+    fn the_portable_angular_series_equals_the_fma_one() {
+        // CI machines without AVX2/FMA run the portable build of the series; this machine runs
+        // the fused one in row_geometry, so both are compared here on every row of two maps.
+        for w in [37usize, 256] {
+            let half = w as f64 / 2.0;
+            let du = 2.0 / w as f64;
+            for y in 0..w {
+                let (u_edge0, _, v0, v1) = sa::disc_texel_rect(w, y, 0);
+                let v = (half - y as f64 - 0.5) / half;
+                let row = AngularRow::new(v0, v1);
+                let (mut wa, mut da) = (vec![0.0; w], vec![[0.0; 3]; w]);
+                let (mut wb, mut db) = (vec![0.0; w], vec![[0.0; 3]; w]);
+                angular_row_series::<false>(&row, u_edge0, du, half, v, &mut wa, &mut da);
+                angular_row_series::<true>(&row, u_edge0, du, half, v, &mut wb, &mut db);
+                for x in 0..w {
+                    if disc_member(w, y, x) {
+                        // The edge differences cancel to ~eps/h relative, more where the
+                        // Jacobian is small near the rim (6e-11 seen): the tolerance of the
+                        // comparison with the exact rule.
+                        assert!((wa[x] - wb[x]).abs() <= 1e-9 * wa[x].abs(), "w {w} ({x},{y}): {} vs {}", wa[x], wb[x]);
+                        assert!((0..3).all(|c| (da[x][c] - db[x][c]).abs() < 1e-14), "w {w} ({x},{y})");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn brief_point_rule_for_the_angular_map_is_close() {
         // The brief's per-texel formula (2π/w)² sinθ/θ at the centre, for comparison.
         for w in [64usize, 256, 1000] {
