@@ -452,3 +452,13 @@ fn bad_input_is_refused_with_the_input_named_and_nothing_written() {
     assert!(stderr(&o).contains("nodata"), "{}", stderr(&o));
     assert!(!d.join("site").exists());
 }
+
+/// The defaults `render --help` states are the ones the job uses.
+#[test]
+fn render_help_states_the_job_defaults() {
+    // clap wraps long help: compare with the whitespace collapsed.
+    let h = stdout(&shlight(&["render", "--help"])).split_whitespace().collect::<Vec<_>>().join(" ");
+    let spp = format!("per pixel. Default {} ", shlight_render::job::DEFAULT_SPP);
+    let phong = format!("Default {} in mode glossy", shlight_render::job::DEFAULT_PHONG);
+    assert!(h.contains(&spp) && h.contains(&phong), "render --help lacks '{spp}' or '{phong}'");
+}

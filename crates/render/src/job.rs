@@ -40,6 +40,10 @@ use std::time::Instant;
 
 /// The BRDF of mode shrm without a BRDF or a prebuilt map.
 pub const DEFAULT_BRDF: &str = "phong:s=32";
+/// Paths per pixel of mode reference when `spp` is left out.
+pub const DEFAULT_SPP: usize = 64;
+/// The Phong exponent of mode glossy when `phong` is left out.
+pub const DEFAULT_PHONG: f64 = 16.0;
 /// The estimated error the reflection map's orders are chosen for (the meaning of
 /// `shlight shrm build --epsilon`: the mean relative error over the map's axes, the largest
 /// error a third of it as a fraction of the peak), the same default as `shrm build`.
@@ -380,7 +384,7 @@ impl RenderRequest {
 
     /// The Phong exponent of mode glossy (default 16).
     pub fn phong(&self) -> f64 {
-        self.phong.unwrap_or(16.0)
+        self.phong.unwrap_or(DEFAULT_PHONG)
     }
 
     /// The diffuse and glossy weights of mode glossy (default 0 and 1).
@@ -689,7 +693,7 @@ pub fn render_job(req: &RenderRequest, inp: &RenderInputs, hooks: &Hooks) -> std
         RenderMode::Reference => {
             let visibility = req.visibility.unwrap_or(Visibility::On);
             let bounces = if visibility == Visibility::Off { 0 } else { req.bounces.unwrap_or(2) };
-            let spp = req.spp.unwrap_or(64);
+            let spp = req.spp.unwrap_or(DEFAULT_SPP);
             let pt_env = match req.light_lmax {
                 Some(l) => Environment::Sh(base.with_lmax(l)?),
                 None => env.clone(),
