@@ -287,7 +287,7 @@ mod tests {
 
     #[test]
     fn crosses_match_the_brief() {
-        // The vertical cross of SH-LIGHTING.md §2, slot by slot.
+        // The vertical cross of docs/formats.md (environment-map layouts), slot by slot.
         let brief: [(usize, usize, fn(f64, f64) -> [f64; 3]); 6] = [
             (1, 0, |s, t| [s, 1.0, t]),
             (0, 1, |s, t| [-1.0, -t, s]),

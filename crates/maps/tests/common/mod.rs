@@ -1,5 +1,5 @@
-//! Shared helpers of the integration tests: texel directions written straight from the brief
-//! (SH-LIGHTING.md §2) and the OpenGL cube-map table, independent of the crate's own geometry,
+//! Shared helpers of the integration tests: texel directions written straight from the
+//! documented layouts (docs/formats.md) and the OpenGL cube-map table, independent of the crate's own geometry,
 //! so that a wrong face orientation or frame cannot cancel out between writing and projecting.
 #![allow(dead_code)]
 use shlight_maps::{EnvMap, Image, Layout};
