@@ -14,6 +14,16 @@ pub fn write_output(path: Option<&Path>, bytes: &[u8]) -> Result<()> {
     }
 }
 
+/// [`write_output`] for a command's result, saying on stderr what went to a file
+/// ("wrote PATH: WHAT"); nothing is said when the result goes to stdout.
+pub fn write_result(path: Option<&Path>, bytes: &[u8], what: &str) -> Result<()> {
+    write_output(path, bytes)?;
+    if let Some(p) = path.filter(|p| p.as_os_str() != "-") {
+        eprintln!("wrote {}: {what}", p.display());
+    }
+    Ok(())
+}
+
 fn write_stdout(bytes: &[u8]) -> Result<()> {
     let mut out = std::io::stdout().lock();
     out.write_all(bytes).and_then(|_| out.flush()).context("cannot write to stdout")

@@ -132,3 +132,32 @@ fn rotate_bad_input_writes_nothing() {
     assert_eq!(r.status.code(), Some(2));
     only_files(&d, &["rows.json", "nokey.json", "malformed.json", "good.json"]);
 }
+
+/// Every command that writes its result to `-o FILE` says on stderr what it wrote there, and
+/// says nothing of the kind when the result goes to stdout.
+#[test]
+fn commands_say_what_they_wrote() {
+    let d = tmpdir("wrote");
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes");
+    let probe = data.join("grace_probe.hdr");
+    let p = |n: &str| d.join(n).to_str().unwrap().to_string();
+    let (c, probe) = (p("c.json"), probe.to_str().unwrap().to_string());
+    let cross = data.join("grace_cross.hdr").to_str().unwrap().to_string();
+    let runs: Vec<(Vec<String>, String)> = vec![
+        (vec!["project".into(), probe.clone(), "--lmax".into(), "2".into(), "-o".into(), c.clone()], c.clone()),
+        (vec!["rotate".into(), "--coeffs".into(), c.clone(), "--axis-angle".into(), "0,1,0,90".into(), "-o".into(), p("r.json")], p("r.json")),
+        (vec!["light".into(), "add".into(), c.clone(), "--directional".into(), "0,1,0,1,1,1".into(), "-o".into(), p("l.json")], p("l.json")),
+        (vec!["irradiance".into(), c.clone(), "-o".into(), p("e.json")], p("e.json")),
+        (vec!["export".into(), c.clone(), "--to".into(), "threejs".into(), "-o".into(), p("t.json")], p("t.json")),
+        (vec!["reconstruct".into(), c.clone(), "--layout".into(), "latlong".into(), "--size".into(), "32x16".into(), "-o".into(), p("m.pfm")], p("m.pfm")),
+        (vec!["convert".into(), cross, "--to".into(), "latlong".into(), "--size".into(), "32x16".into(), "-o".into(), p("v.pfm")], p("v.pfm")),
+    ];
+    for (args, out) in &runs {
+        let args: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+        let o = ok(&shlight(&args)).clone();
+        assert!(Path::new(out).is_file(), "{args:?}: no {out}");
+        assert!(stderr(&o).contains(&format!("wrote {out}")), "{args:?}: stderr does not say what it wrote: {}", stderr(&o));
+    }
+    let o = ok(&shlight(&["rotate", "--coeffs", &c, "--axis-angle", "0,1,0,90"])).clone();
+    assert!(!stderr(&o).contains("wrote"), "{}", stderr(&o));
+}

@@ -42,5 +42,7 @@ pub fn run(a: Args) -> Result<()> {
     a.image.check_paths(&a.output, a.to)?;
     let src = a.map.load()?;
     let out = resample(&src, a.to, w, h, a.supersample).map_err(|e| anyhow!("{e}"))?;
-    write_map(&out, &a.output, &a.image)
+    write_map(&out, &a.output, &a.image)?;
+    eprintln!("wrote {}: {} {w}x{h}", a.output.display(), out.layout());
+    Ok(())
 }

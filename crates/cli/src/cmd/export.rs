@@ -1,5 +1,5 @@
 //! `shlight export`: coefficients in the form an engine wants (three.js, glTF, Unity, shaders).
-use crate::common::{read_coeffs, write_output};
+use crate::common::{read_coeffs, write_result};
 use crate::{bail_usage, usage};
 use anyhow::{anyhow, Result};
 use shlight_export::shader::{check_prefix, Storage};
@@ -191,5 +191,5 @@ pub fn run(a: Args) -> Result<()> {
             "shlight: note: this is the light object alone, without the specularImages the extension requires (Babylon.js refuses a document without them); `shlight ibl MAP -o DIR --format gltf` writes a complete document from the map"
         );
     }
-    write_output(a.output.as_deref(), out.text.as_bytes())
+    write_result(a.output.as_deref(), out.text.as_bytes(), &format!("{target} export"))
 }

@@ -2,7 +2,7 @@
 //! from radiance coefficients, the brute-force reference, and the comparison of the two.
 use crate::{usage, bail_usage};
 use crate::cmd::reconstruct::{self, ImageOutput};
-use crate::common::{read_coeffs, write_output};
+use crate::common::{read_coeffs, write_output, write_result};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::json;
 use shlight_maps::brute_force::{diffuse_convolution, MapTexels, TexelSet, NORMAL_TILE};
@@ -230,7 +230,7 @@ pub fn run(a: Args) -> Result<()> {
         }),
     );
     file.extra.insert("irradiance_from_radiance".into(), json!("E_lm = A_l L_lm, A_l = clamped-cosine convolution factors (pi, 2pi/3, pi/4, 0, -pi/24, ...)"));
-    write_output(a.output.as_deref(), file.to_json_string().as_bytes())
+    write_result(a.output.as_deref(), file.to_json_string().as_bytes(), "irradiance coefficients with their quadratic forms")
 }
 
 /// The brute-force irradiance at `normals` (RGB, row-major), in slices of normals so that a bar on

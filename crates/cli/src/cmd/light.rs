@@ -1,7 +1,7 @@
 //! `shlight light add`: analytic lights (directional, cone, sphere, hemisphere) added to an
 //! environment's radiance coefficients, or to nothing.
 use crate::{usage, bail_usage};
-use crate::common::{parse_float_list, read_coeffs, write_output};
+use crate::common::{parse_float_list, read_coeffs, write_result};
 use anyhow::{anyhow, bail, Result};
 use serde_json::json;
 use shlight_sh::coeffs_file::CoeffsFile;
@@ -182,5 +182,5 @@ fn add(a: AddArgs) -> Result<()> {
         added.push(json!(desc));
     }
     file.extra.insert("lights_added".into(), json!(added));
-    write_output(a.output.as_deref(), file.to_json_string().as_bytes())
+    write_result(a.output.as_deref(), file.to_json_string().as_bytes(), "coefficients with the lights added")
 }

@@ -1,7 +1,7 @@
 //! `shlight project`: an environment map (any layout, any image format) to SH coefficients.
 //! Also the map-input options and helpers `reconstruct` and `convert` share.
 use crate::{usage, bail_usage};
-use crate::common::{parse_rotation_spec, write_output};
+use crate::common::{parse_rotation_spec, write_result};
 use anyhow::{anyhow, Context, Result};
 use shlight_maps::project::{progress_total, Method, ProjectOptions};
 use shlight_maps::{EnvMap, Layout};
@@ -155,5 +155,6 @@ pub fn run(a: Args) -> Result<()> {
     if let Some(wd) = window {
         file.extra.insert("window".into(), serde_json::json!(wd));
     }
-    write_output(a.output.as_deref(), file.to_json_string().as_bytes()).with_context(|| "writing the coefficient file".to_string())
+    let what = format!("radiance coefficients, lmax {}, {} channel(s)", file.coeffs.lmax(), file.coeffs.channels());
+    write_result(a.output.as_deref(), file.to_json_string().as_bytes(), &what).with_context(|| "writing the coefficient file".to_string())
 }

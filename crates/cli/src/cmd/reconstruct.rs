@@ -115,6 +115,7 @@ pub fn run(a: Args) -> Result<()> {
     let out = render(&coeffs, a.layout, w, h).map_err(|e| anyhow!("{}: {e}", a.coeffs.display()))?;
     let neg = negative_fraction(&coeffs, &out).map_err(|e| anyhow!("{e}"))?;
     write_map(&out, &a.output, &a.image)?;
+    eprintln!("wrote {}: the reconstruction at lmax {}, {} {w}x{h}", a.output.display(), coeffs.lmax(), out.layout());
     match source {
         None => {
             if neg > 0.0 {

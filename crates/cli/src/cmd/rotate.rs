@@ -1,6 +1,6 @@
 //! `shlight rotate`: rotate SH coefficients (the environment turned by R).
 use crate::{bail_usage, usage};
-use crate::common::{parse_rotation_spec, read_coeffs, write_output};
+use crate::common::{parse_rotation_spec, read_coeffs, write_result};
 use anyhow::Result;
 use shlight_sh::rotation::{Mat3, ShRotation};
 use std::path::PathBuf;
@@ -47,5 +47,5 @@ pub fn run(a: Args) -> Result<()> {
     let r = ShRotation::from_matrix(file.coeffs.lmax(), &m)?;
     file.coeffs = r.apply(&file.coeffs)?;
     file.extra.insert("rotation_applied".into(), serde_json::json!(m));
-    write_output(a.output.as_deref(), file.to_json_string().as_bytes())
+    write_result(a.output.as_deref(), file.to_json_string().as_bytes(), "rotated coefficients")
 }
