@@ -360,7 +360,34 @@ impl Pyramid {
     /// Filtered-quadrature prefilter of six `n×n` faces at `alpha` ([`quadrature_nodes`]).
     pub fn quadrature(&self, n: usize, alpha: f64, rings: usize) -> Vec<Image> {
         let s = self.size() as f64;
-        let nodes = quadrature_nodes(alpha, rings, 4.0 * PI / (6.0 * s * s));
+        self.filter(n, &quadrature_nodes(alpha, rings, 4.0 * PI / (6.0 * s * s)))
+    }
+
+    /// Importance-sampled prefilter of six `n×n` faces at `alpha` with `samples` per texel;
+    /// `lod_bias`: Křivánek–Colbert level selection with that bias, `None`: every sample reads
+    /// level 0. Each sample weighs `n·l`.
+    pub fn sample(&self, n: usize, alpha: f64, samples: u32, lod_bias: Option<f64>) -> Vec<Image> {
+        let lobe = ggx::sample_directions(alpha, samples);
+        // Texel solid angle of level 0 (the cube's mean) and each sample's solid angle 1/(N pdf).
+        let s = self.size() as f64;
+        let omega_p = 4.0 * PI / (6.0 * s * s);
+        let nodes: Vec<Node> = lobe
+            .iter()
+            .map(|x| Node {
+                dir: x.dir,
+                weight: x.n_dot_l,
+                lod: match lod_bias {
+                    Some(bias) => (0.5 * (1.0 / (lobe.len() as f64 * x.pdf) / omega_p).log2() + bias).max(0.0),
+                    None => 0.0,
+                },
+            })
+            .collect();
+        self.filter(n, &nodes)
+    }
+
+    /// Six `n×n` faces, each texel the normalized weighted sum `Σ w v / Σ w` of the pyramid read
+    /// at every node (directions in the lobe's frame, R = +z, turned to the texel's direction).
+    fn filter(&self, n: usize, nodes: &[Node]) -> Vec<Image> {
         face_directions(n)
             .into_iter()
             .map(|dirs| {
@@ -369,7 +396,7 @@ impl Pyramid {
                     .flat_map_iter(|r| {
                         let (t, b) = ggx::tangent_frame(*r);
                         let (mut acc, mut wsum) = ([0.0f64; 3], 0.0);
-                        for x in &nodes {
+                        for x in nodes {
                             let d = x.dir;
                             let l = [0, 1, 2].map(|k| d[0] * t[k] + d[1] * b[k] + d[2] * r[k]);
                             let v = self.lookup(l, x.lod);
@@ -377,46 +404,6 @@ impl Pyramid {
                                 acc[k] += x.weight * v[k];
                             }
                             wsum += x.weight;
-                        }
-                        acc.map(|a| if wsum > 0.0 { (a / wsum) as f32 } else { 0.0 })
-                    })
-                    .collect();
-                Image::from_data(n, n, data).expect("sizes match")
-            })
-            .collect()
-    }
-
-    /// Importance-sampled prefilter of six `n×n` faces at `alpha` with `samples` per texel;
-    /// `lod_bias`: Křivánek–Colbert level selection with that bias, `None`: every sample reads
-    /// level 0.
-    pub fn sample(&self, n: usize, alpha: f64, samples: u32, lod_bias: Option<f64>) -> Vec<Image> {
-        let lobe = ggx::sample_directions(alpha, samples);
-        // Texel solid angle of level 0 (the cube's mean) and each sample's solid angle 1/(N pdf).
-        let s = self.size() as f64;
-        let omega_p = 4.0 * PI / (6.0 * s * s);
-        let lods: Vec<f64> = lobe
-            .iter()
-            .map(|x| match lod_bias {
-                Some(bias) => (0.5 * (1.0 / (lobe.len() as f64 * x.pdf) / omega_p).log2() + bias).max(0.0),
-                None => 0.0,
-            })
-            .collect();
-        face_directions(n)
-            .into_iter()
-            .map(|dirs| {
-                let data: Vec<f32> = dirs
-                    .par_iter()
-                    .flat_map_iter(|r| {
-                        let (t, b) = ggx::tangent_frame(*r);
-                        let (mut acc, mut wsum) = ([0.0f64; 3], 0.0);
-                        for (x, lod) in lobe.iter().zip(&lods) {
-                            let d = x.dir;
-                            let l = [0, 1, 2].map(|k| d[0] * t[k] + d[1] * b[k] + d[2] * r[k]);
-                            let v = self.lookup(l, *lod);
-                            for k in 0..3 {
-                                acc[k] += x.n_dot_l * v[k];
-                            }
-                            wsum += x.n_dot_l;
                         }
                         acc.map(|a| if wsum > 0.0 { (a / wsum) as f32 } else { 0.0 })
                     })
