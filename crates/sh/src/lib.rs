@@ -25,6 +25,7 @@ pub mod quadrature;
 pub mod real;
 pub mod rng;
 pub mod rotation;
+pub mod sobol;
 pub mod window;
 pub mod zonal;
 
