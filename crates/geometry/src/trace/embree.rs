@@ -1,6 +1,7 @@
 //! The Embree backend: one device, one scene, one triangle geometry sharing our index order.
 use super::embree_sys as sys;
-use super::{Hit, Ray, RayTracer};
+use super::tri::ShearedRay;
+use super::{Hit, Ray, RayTracer, TraceMode};
 use crate::error::GeometryError;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::sync::Mutex;
@@ -10,6 +11,9 @@ pub(crate) struct EmbreeTracer {
     device: sys::RTCDevice,
     scene: sys::RTCScene,
     build_seconds: f64,
+    mode: TraceMode,
+    /// Triangle corners (padded to 4 floats) in mesh order, for [`canonical_hit`].
+    corners: Vec<[[f32; 4]; 3]>,
 }
 
 // SAFETY: an Embree device and a committed scene may be used from any thread, and queries
@@ -33,7 +37,10 @@ fn last_error(what: &str) -> GeometryError {
 }
 
 impl EmbreeTracer {
-    pub(crate) fn new(positions: &[[f32; 3]], triangles: &[[u32; 3]]) -> Result<Self, GeometryError> {
+    pub(crate) fn new(positions: &[[f32; 3]], triangles: &[[u32; 3]], mode: TraceMode) -> Result<Self, GeometryError> {
+        // Embree 4 has no stream API: its batches go through 8-wide packets instead.
+        #[cfg(embree4)]
+        let mode = if mode == TraceMode::Stream { TraceMode::Packet8 } else { mode };
         // SAFETY: plain C API calls; buffers returned by rtcSetNewGeometryBuffer are written within
         // the sizes we asked for (Embree pads vertex buffers itself for its 16-byte loads).
         unsafe {
@@ -44,7 +51,12 @@ impl EmbreeTracer {
             sys::rtcSetDeviceErrorFunction(device, Some(on_error), std::ptr::null_mut());
             // Build time: scene creation to commit (device start-up excluded, as in the C baseline).
             let start = Instant::now();
-            let mut t = EmbreeTracer { device, scene: std::ptr::null_mut(), build_seconds: 0.0 };
+            let pad = |i: u32| {
+                let p = positions[i as usize];
+                [p[0], p[1], p[2], 0.0]
+            };
+            let corners = triangles.iter().map(|t| [pad(t[0]), pad(t[1]), pad(t[2])]).collect();
+            let mut t = EmbreeTracer { device, scene: std::ptr::null_mut(), build_seconds: 0.0, mode, corners };
             let scene = sys::rtcNewScene(device);
             if scene.is_null() {
                 return Err(last_error("rtcNewScene"));
@@ -110,17 +122,38 @@ impl Drop for EmbreeTracer {
     }
 }
 
-impl RayTracer for EmbreeTracer {
-    fn name(&self) -> &'static str {
-        "embree"
+/// A ray Embree skips (`tnear > tfar`): stands in for an invalid ray in a stream, which never hits.
+const INACTIVE: sys::RTCRay = sys::RTCRay {
+    org_x: 0.0,
+    org_y: 0.0,
+    org_z: 0.0,
+    tnear: 0.0,
+    dir_x: 0.0,
+    dir_y: 0.0,
+    dir_z: 1.0,
+    time: 0.0,
+    tfar: -1.0,
+    mask: u32::MAX,
+    id: 0,
+    flags: 0,
+};
+
+impl EmbreeTracer {
+    /// Embree's hit of `ray` on `triangle` at `t`, with the barycentrics recomputed by the
+    /// watertight test's formula ([`ShearedRay::barycentrics`], one function of the ray and the
+    /// triangle): Embree finds the same triangle and `t` in every trace mode, but its packet
+    /// kernels round `u`, `v` differently from the single-ray kernel in the last bit (≤ 1.2e-7
+    /// in about 1 of 1500 bake rays), which would make a bake depend on the mode. Embree's own
+    /// `u`, `v` are kept only for a ray parallel to the triangle's plane (which Embree does not
+    /// report as a hit).
+    #[inline]
+    fn canonical_hit(&self, ray: &Ray, triangle: u32, u: f32, v: f32, t: f32) -> Hit {
+        let [a, b, c] = &self.corners[triangle as usize];
+        let (u, v) = ShearedRay::new(ray.origin, ray.dir).barycentrics(a, b, c).unwrap_or((u, v));
+        Hit { triangle, u, v, t }
     }
 
-    fn build_seconds(&self) -> f64 {
-        self.build_seconds
-    }
-
-    fn occluded(&self, rays: &[Ray], out: &mut [bool]) {
-        assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
+    fn occluded_single(&self, rays: &[Ray], out: &mut [bool]) {
         for (r, o) in rays.iter().zip(out.iter_mut()) {
             if !r.is_valid() {
                 *o = false;
@@ -133,8 +166,7 @@ impl RayTracer for EmbreeTracer {
         }
     }
 
-    fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
-        assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
+    fn closest_single(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         for (r, o) in rays.iter().zip(out.iter_mut()) {
             if !r.is_valid() {
                 *o = None;
@@ -145,12 +177,139 @@ impl RayTracer for EmbreeTracer {
             rh.hit.inst_id = [sys::RTC_INVALID_GEOMETRY_ID];
             // SAFETY: as above.
             unsafe { sys::intersect1(self.scene, &mut rh) };
-            *o = (rh.hit.geom_id != sys::RTC_INVALID_GEOMETRY_ID).then_some(Hit {
-                triangle: rh.hit.prim_id,
-                u: rh.hit.u,
-                v: rh.hit.v,
-                t: rh.ray.tfar,
-            });
+            *o = (rh.hit.geom_id != sys::RTC_INVALID_GEOMETRY_ID).then(|| self.canonical_hit(r, rh.hit.prim_id, rh.hit.u, rh.hit.v, rh.ray.tfar));
+        }
+    }
+
+    /// Fill the valid rays of `rays` (at most N) into the lanes of a packet; the others stay
+    /// inactive (`valid` 0). Returns whether any lane is active.
+    #[inline(always)]
+    fn fill_packet<const N: usize>(rays: &[Ray], p: &mut sys::RTCRayPacket<N>, valid: &mut [i32; N]) -> bool {
+        let mut any = false;
+        for (i, r) in rays.iter().enumerate() {
+            if !r.is_valid() {
+                continue;
+            }
+            valid[i] = -1;
+            any = true;
+            p.org_x[i] = r.origin[0];
+            p.org_y[i] = r.origin[1];
+            p.org_z[i] = r.origin[2];
+            p.tnear[i] = r.tmin;
+            p.dir_x[i] = r.dir[0];
+            p.dir_y[i] = r.dir[1];
+            p.dir_z[i] = r.dir[2];
+            p.tfar[i] = r.tmax;
+        }
+        any
+    }
+
+    fn occluded_packets<const N: usize>(&self, rays: &[Ray], out: &mut [bool]) {
+        for (rc, oc) in rays.chunks(N).zip(out.chunks_mut(N)) {
+            let mut p = sys::RTCRayPacket::<N>::zeroed();
+            let mut valid = [0i32; N];
+            if Self::fill_packet(rc, &mut p, &mut valid) {
+                // SAFETY: the scene is committed and lives as long as self; N is 4, 8 or 16.
+                unsafe { sys::occluded_packet(&valid, self.scene, &mut p) };
+            }
+            for (i, o) in oc.iter_mut().enumerate() {
+                *o = valid[i] != 0 && p.tfar[i] == f32::NEG_INFINITY;
+            }
+        }
+    }
+
+    fn closest_packets<const N: usize>(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        for (rc, oc) in rays.chunks(N).zip(out.chunks_mut(N)) {
+            let mut rh = sys::RTCRayHitPacket::<N> { ray: sys::RTCRayPacket::zeroed(), hit: sys::RTCHitPacket::invalid() };
+            let mut valid = [0i32; N];
+            if Self::fill_packet(rc, &mut rh.ray, &mut valid) {
+                // SAFETY: as above.
+                unsafe { sys::intersect_packet(&valid, self.scene, &mut rh) };
+            }
+            for (i, o) in oc.iter_mut().enumerate() {
+                let hit = valid[i] != 0 && rh.hit.geom_id[i] != sys::RTC_INVALID_GEOMETRY_ID;
+                *o = hit.then(|| self.canonical_hit(&rc[i], rh.hit.prim_id[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]));
+            }
+        }
+    }
+
+    #[cfg(not(embree4))]
+    fn occluded_stream(&self, rays: &[Ray], out: &mut [bool]) {
+        STREAM_RAYS.with_borrow_mut(|buf| {
+            buf.clear();
+            buf.extend(rays.iter().map(|r| if r.is_valid() { Self::to_rtc(r) } else { INACTIVE }));
+            // SAFETY: the scene is committed and lives as long as self.
+            unsafe { sys::occluded_stream(self.scene, buf) };
+            for (o, r) in out.iter_mut().zip(buf.iter()) {
+                *o = r.tfar == f32::NEG_INFINITY;
+            }
+        });
+    }
+
+    #[cfg(not(embree4))]
+    fn closest_stream(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        STREAM_HITS.with_borrow_mut(|buf| {
+            buf.clear();
+            buf.extend(rays.iter().map(|r| {
+                let mut rh = sys::RTCRayHit { ray: if r.is_valid() { Self::to_rtc(r) } else { INACTIVE }, hit: sys::RTCHit::default() };
+                rh.hit.geom_id = sys::RTC_INVALID_GEOMETRY_ID;
+                rh.hit.inst_id = [sys::RTC_INVALID_GEOMETRY_ID];
+                rh
+            }));
+            // SAFETY: as above; every hit is initialised as for rtcIntersect1.
+            unsafe { sys::intersect_stream(self.scene, buf) };
+            for ((o, rh), r) in out.iter_mut().zip(buf.iter()).zip(rays) {
+                *o = (rh.hit.geom_id != sys::RTC_INVALID_GEOMETRY_ID).then(|| self.canonical_hit(r, rh.hit.prim_id, rh.hit.u, rh.hit.v, rh.ray.tfar));
+            }
+        });
+    }
+}
+
+#[cfg(not(embree4))]
+thread_local! {
+    /// Per-thread staging buffers of the stream queries (reused across calls).
+    static STREAM_RAYS: std::cell::RefCell<Vec<sys::RTCRay>> = const { std::cell::RefCell::new(Vec::new()) };
+    static STREAM_HITS: std::cell::RefCell<Vec<sys::RTCRayHit>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+impl RayTracer for EmbreeTracer {
+    fn name(&self) -> &'static str {
+        "embree"
+    }
+
+    fn build_seconds(&self) -> f64 {
+        self.build_seconds
+    }
+
+    fn trace_mode(&self) -> TraceMode {
+        self.mode
+    }
+
+    fn occluded(&self, rays: &[Ray], out: &mut [bool]) {
+        assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
+        match self.mode {
+            TraceMode::Single => self.occluded_single(rays, out),
+            TraceMode::Packet4 => self.occluded_packets::<4>(rays, out),
+            TraceMode::Packet8 => self.occluded_packets::<8>(rays, out),
+            TraceMode::Packet16 => self.occluded_packets::<16>(rays, out),
+            #[cfg(not(embree4))]
+            TraceMode::Stream => self.occluded_stream(rays, out),
+            #[cfg(embree4)]
+            TraceMode::Stream => self.occluded_packets::<8>(rays, out),
+        }
+    }
+
+    fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
+        match self.mode {
+            TraceMode::Single => self.closest_single(rays, out),
+            TraceMode::Packet4 => self.closest_packets::<4>(rays, out),
+            TraceMode::Packet8 => self.closest_packets::<8>(rays, out),
+            TraceMode::Packet16 => self.closest_packets::<16>(rays, out),
+            #[cfg(not(embree4))]
+            TraceMode::Stream => self.closest_stream(rays, out),
+            #[cfg(embree4)]
+            TraceMode::Stream => self.closest_packets::<8>(rays, out),
         }
     }
 }

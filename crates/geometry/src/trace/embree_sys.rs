@@ -85,6 +85,97 @@ impl RTCIntersectContext {
     }
 }
 
+/// `RTC_INTERSECT_CONTEXT_FLAG_COHERENT`: the rays of one stream call are coherent (Embree 3).
+pub const RTC_INTERSECT_CONTEXT_FLAG_COHERENT: c_int = 1;
+
+#[cfg(not(embree4))]
+impl RTCIntersectContext {
+    /// A context for a stream of coherent rays (`rtcOccluded1M`/`rtcIntersect1M`).
+    pub fn coherent() -> Self {
+        RTCIntersectContext { flags: RTC_INTERSECT_CONTEXT_FLAG_COHERENT, ..RTCIntersectContext::new() }
+    }
+}
+
+/// `struct RTCRayN` for a compile-time width N = 4, 8 or 16 (`RTCRay4/8/16`): SoA, one array per
+/// field. Embree wants 16/32/64-byte alignment for N = 4/8/16; 64 serves all three, and
+/// `12·4·N` bytes is a multiple of 64 for each, so the hit that follows in [`RTCRayHitPacket`]
+/// sits at the same offset as in the C struct.
+#[repr(C, align(64))]
+#[derive(Clone, Copy, Debug)]
+pub struct RTCRayPacket<const N: usize> {
+    pub org_x: [f32; N],
+    pub org_y: [f32; N],
+    pub org_z: [f32; N],
+    pub tnear: [f32; N],
+    pub dir_x: [f32; N],
+    pub dir_y: [f32; N],
+    pub dir_z: [f32; N],
+    pub time: [f32; N],
+    pub tfar: [f32; N],
+    pub mask: [c_uint; N],
+    pub id: [c_uint; N],
+    pub flags: [c_uint; N],
+}
+
+/// `struct RTCHitN` (`RTCHit4/8/16`), with a trailing reserve for the `instPrimID` arrays of later
+/// Embree 4 releases (never touched by Embree 3).
+#[repr(C, align(64))]
+#[derive(Clone, Copy, Debug)]
+pub struct RTCHitPacket<const N: usize> {
+    pub ng_x: [f32; N],
+    pub ng_y: [f32; N],
+    pub ng_z: [f32; N],
+    pub u: [f32; N],
+    pub v: [f32; N],
+    pub prim_id: [c_uint; N],
+    pub geom_id: [c_uint; N],
+    pub inst_id: [[c_uint; N]; 1],
+    pub reserve: [[c_uint; N]; 1],
+}
+
+/// `struct RTCRayHitN` (`RTCRayHit4/8/16`).
+#[repr(C, align(64))]
+#[derive(Clone, Copy, Debug)]
+pub struct RTCRayHitPacket<const N: usize> {
+    pub ray: RTCRayPacket<N>,
+    pub hit: RTCHitPacket<N>,
+}
+
+impl<const N: usize> RTCRayPacket<N> {
+    pub fn zeroed() -> Self {
+        RTCRayPacket {
+            org_x: [0.0; N],
+            org_y: [0.0; N],
+            org_z: [0.0; N],
+            tnear: [0.0; N],
+            dir_x: [0.0; N],
+            dir_y: [0.0; N],
+            dir_z: [0.0; N],
+            time: [0.0; N],
+            tfar: [0.0; N],
+            mask: [u32::MAX; N],
+            id: [0; N],
+            flags: [0; N],
+        }
+    }
+}
+
+impl<const N: usize> RTCHitPacket<N> {
+    pub fn invalid() -> Self {
+        RTCHitPacket {
+            ng_x: [0.0; N],
+            ng_y: [0.0; N],
+            ng_z: [0.0; N],
+            u: [0.0; N],
+            v: [0.0; N],
+            prim_id: [0; N],
+            geom_id: [RTC_INVALID_GEOMETRY_ID; N],
+            inst_id: [[RTC_INVALID_GEOMETRY_ID; N]; 1],
+            reserve: [[0; N]; 1],
+        }
+    }
+}
+
 pub type RTCErrorFunction = Option<unsafe extern "C" fn(user: *mut c_void, code: c_int, msg: *const c_char)>;
 
 extern "C" {
@@ -118,6 +209,28 @@ extern "C" {
 extern "C" {
     fn rtcIntersect1(scene: RTCScene, context: *mut RTCIntersectContext, rayhit: *mut RTCRayHit);
     fn rtcOccluded1(scene: RTCScene, context: *mut RTCIntersectContext, ray: *mut RTCRay);
+}
+
+#[cfg(not(embree4))]
+extern "C" {
+    fn rtcIntersect4(valid: *const c_int, scene: RTCScene, context: *mut RTCIntersectContext, rayhit: *mut c_void);
+    fn rtcIntersect8(valid: *const c_int, scene: RTCScene, context: *mut RTCIntersectContext, rayhit: *mut c_void);
+    fn rtcIntersect16(valid: *const c_int, scene: RTCScene, context: *mut RTCIntersectContext, rayhit: *mut c_void);
+    fn rtcOccluded4(valid: *const c_int, scene: RTCScene, context: *mut RTCIntersectContext, ray: *mut c_void);
+    fn rtcOccluded8(valid: *const c_int, scene: RTCScene, context: *mut RTCIntersectContext, ray: *mut c_void);
+    fn rtcOccluded16(valid: *const c_int, scene: RTCScene, context: *mut RTCIntersectContext, ray: *mut c_void);
+    fn rtcIntersect1M(scene: RTCScene, context: *mut RTCIntersectContext, rayhit: *mut RTCRayHit, m: c_uint, byte_stride: usize);
+    fn rtcOccluded1M(scene: RTCScene, context: *mut RTCIntersectContext, ray: *mut RTCRay, m: c_uint, byte_stride: usize);
+}
+
+#[cfg(embree4)]
+extern "C" {
+    fn rtcIntersect4(valid: *const c_int, scene: RTCScene, rayhit: *mut c_void, args: *mut c_void);
+    fn rtcIntersect8(valid: *const c_int, scene: RTCScene, rayhit: *mut c_void, args: *mut c_void);
+    fn rtcIntersect16(valid: *const c_int, scene: RTCScene, rayhit: *mut c_void, args: *mut c_void);
+    fn rtcOccluded4(valid: *const c_int, scene: RTCScene, ray: *mut c_void, args: *mut c_void);
+    fn rtcOccluded8(valid: *const c_int, scene: RTCScene, ray: *mut c_void, args: *mut c_void);
+    fn rtcOccluded16(valid: *const c_int, scene: RTCScene, ray: *mut c_void, args: *mut c_void);
 }
 
 #[cfg(embree4)]
@@ -154,4 +267,80 @@ pub unsafe fn occluded1(scene: RTCScene, ray: &mut RTCRay) {
     }
     #[cfg(embree4)]
     rtcOccluded1(scene, ray, std::ptr::null_mut());
+}
+
+/// The closest-hit query for a packet of N = 4, 8 or 16 rays; lanes whose `valid` entry is 0 are
+/// left alone (−1 = active, Embree's convention).
+///
+/// # Safety
+/// As [`intersect1`]; N must be 4, 8 or 16 (checked: other widths panic).
+#[inline(always)]
+pub unsafe fn intersect_packet<const N: usize>(valid: &[c_int; N], scene: RTCScene, rayhit: &mut RTCRayHitPacket<N>) {
+    let p = rayhit as *mut RTCRayHitPacket<N> as *mut c_void;
+    #[cfg(not(embree4))]
+    {
+        let mut ctx = RTCIntersectContext::coherent();
+        match N {
+            4 => rtcIntersect4(valid.as_ptr(), scene, &mut ctx, p),
+            8 => rtcIntersect8(valid.as_ptr(), scene, &mut ctx, p),
+            16 => rtcIntersect16(valid.as_ptr(), scene, &mut ctx, p),
+            _ => panic!("Embree packets are 4, 8 or 16 rays wide, not {N}"),
+        }
+    }
+    #[cfg(embree4)]
+    match N {
+        4 => rtcIntersect4(valid.as_ptr(), scene, p, std::ptr::null_mut()),
+        8 => rtcIntersect8(valid.as_ptr(), scene, p, std::ptr::null_mut()),
+        16 => rtcIntersect16(valid.as_ptr(), scene, p, std::ptr::null_mut()),
+        _ => panic!("Embree packets are 4, 8 or 16 rays wide, not {N}"),
+    }
+}
+
+/// The any-hit query for a packet of N = 4, 8 or 16 rays; a lane that hits gets `tfar = −∞`.
+///
+/// # Safety
+/// As [`intersect_packet`].
+#[inline(always)]
+pub unsafe fn occluded_packet<const N: usize>(valid: &[c_int; N], scene: RTCScene, ray: &mut RTCRayPacket<N>) {
+    let p = ray as *mut RTCRayPacket<N> as *mut c_void;
+    #[cfg(not(embree4))]
+    {
+        let mut ctx = RTCIntersectContext::coherent();
+        match N {
+            4 => rtcOccluded4(valid.as_ptr(), scene, &mut ctx, p),
+            8 => rtcOccluded8(valid.as_ptr(), scene, &mut ctx, p),
+            16 => rtcOccluded16(valid.as_ptr(), scene, &mut ctx, p),
+            _ => panic!("Embree packets are 4, 8 or 16 rays wide, not {N}"),
+        }
+    }
+    #[cfg(embree4)]
+    match N {
+        4 => rtcOccluded4(valid.as_ptr(), scene, p, std::ptr::null_mut()),
+        8 => rtcOccluded8(valid.as_ptr(), scene, p, std::ptr::null_mut()),
+        16 => rtcOccluded16(valid.as_ptr(), scene, p, std::ptr::null_mut()),
+        _ => panic!("Embree packets are 4, 8 or 16 rays wide, not {N}"),
+    }
+}
+
+/// The closest-hit query for a stream of rays (`rtcIntersect1M`, flagged coherent). Embree 3
+/// only (Embree 4 dropped the stream API).
+///
+/// # Safety
+/// As [`intersect1`]; every element's hit must be initialised as for `rtcIntersect1`.
+#[cfg(not(embree4))]
+#[inline(always)]
+pub unsafe fn intersect_stream(scene: RTCScene, rayhits: &mut [RTCRayHit]) {
+    let mut ctx = RTCIntersectContext::coherent();
+    rtcIntersect1M(scene, &mut ctx, rayhits.as_mut_ptr(), rayhits.len() as c_uint, std::mem::size_of::<RTCRayHit>());
+}
+
+/// The any-hit query for a stream of rays (`rtcOccluded1M`, flagged coherent). Embree 3 only.
+///
+/// # Safety
+/// As [`intersect1`].
+#[cfg(not(embree4))]
+#[inline(always)]
+pub unsafe fn occluded_stream(scene: RTCScene, rays: &mut [RTCRay]) {
+    let mut ctx = RTCIntersectContext::coherent();
+    rtcOccluded1M(scene, &mut ctx, rays.as_mut_ptr(), rays.len() as c_uint, std::mem::size_of::<RTCRay>());
 }

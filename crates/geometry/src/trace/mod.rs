@@ -71,6 +71,11 @@ pub trait RayTracer: Send + Sync {
     /// `out[i]` = the nearest hit of ray `i`, or None. Panics when `out.len() != rays.len()`.
     fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]);
 
+    /// How this tracer traces a batch (see [`TraceMode`]); every mode gives the same answers.
+    fn trace_mode(&self) -> TraceMode {
+        TraceMode::Single
+    }
+
     /// [`RayTracer::occluded`] over the rayon pool, in chunks of [`PAR_CHUNK`] rays.
     fn occluded_par(&self, rays: &[Ray], out: &mut [bool]) {
         assert_eq!(rays.len(), out.len(), "occluded_par: one output per ray");
@@ -148,6 +153,79 @@ impl FromStr for Backend {
     }
 }
 
+/// How a backend traces the rays of one `occluded`/`closest_hit` call. The answers are the same
+/// in every mode, bit for bit (the same triangle, `t`, `u` and `v`: Embree's packet and stream
+/// kernels run the same watertight triangle test per ray as its single-ray kernel; the tests
+/// compare them); only the speed differs.
+///
+/// A batch whose rays share an origin (one vertex's rays in a PRT bake) is the most coherent case
+/// there is: packets traverse the BVH once for several rays. The obvhs backend has no packet
+/// traversal and traces single rays in every mode.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TraceMode {
+    /// One ray at a time (`rtcOccluded1`/`rtcIntersect1`).
+    Single,
+    /// Packets of 4, 8 or 16 rays in SoA layout (`rtcOccluded4/8/16`, `rtcIntersect4/8/16`),
+    /// the batch cut into consecutive groups, an intersect context flagged coherent.
+    Packet4,
+    Packet8,
+    Packet16,
+    /// The whole batch as one coherent stream (`rtcOccluded1M`/`rtcIntersect1M`, context flag
+    /// `RTC_INTERSECT_CONTEXT_FLAG_COHERENT`; Embree packs it into packets itself). Embree 3
+    /// only; Embree 4 builds use [`TraceMode::Packet8`] instead.
+    Stream,
+}
+
+impl TraceMode {
+    pub const ALL: [TraceMode; 5] = [TraceMode::Single, TraceMode::Packet4, TraceMode::Packet8, TraceMode::Packet16, TraceMode::Stream];
+    /// The variable that overrides [`TraceMode::DEFAULT`] in [`build_tracer`] (for benchmarks:
+    /// `SHLIGHT_TRACE=single shlight prt bake …` is the single-ray path).
+    pub const ENV: &'static str = "SHLIGHT_TRACE";
+    /// The fastest mode on the PRT bake (BENCHMARKS.md, "PRT bake: packets and sample sets").
+    pub const DEFAULT: TraceMode = TraceMode::Packet8;
+
+    pub fn name(self) -> &'static str {
+        match self {
+            TraceMode::Single => "single",
+            TraceMode::Packet4 => "packet4",
+            TraceMode::Packet8 => "packet8",
+            TraceMode::Packet16 => "packet16",
+            TraceMode::Stream => "stream",
+        }
+    }
+
+    /// `SHLIGHT_TRACE` when set and not empty, else [`TraceMode::DEFAULT`]; an error names the
+    /// variable and the values it takes.
+    pub fn from_env() -> Result<TraceMode, GeometryError> {
+        match std::env::var(Self::ENV) {
+            Ok(v) if !v.is_empty() => v.parse().map_err(|e: GeometryError| GeometryError::new(format!("{}: {e}", Self::ENV))),
+            _ => Ok(Self::DEFAULT),
+        }
+    }
+}
+
+impl Default for TraceMode {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+impl fmt::Display for TraceMode {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for TraceMode {
+    type Err = GeometryError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let lower = s.to_ascii_lowercase();
+        TraceMode::ALL.into_iter().find(|m| m.name() == lower).ok_or_else(|| {
+            GeometryError::new(format!("unknown trace mode '{s}' (expected single, packet4, packet8, packet16 or stream)"))
+        })
+    }
+}
+
 /// The Embree version compiled in (e.g. "3.13.5"), or None.
 pub fn embree_version() -> Option<&'static str> {
     let v = env!("SHLIGHT_EMBREE_VERSION");
@@ -179,8 +257,14 @@ pub fn backends_description() -> String {
 
 /// Build a tracer for these triangles. The positions must be finite and the indices in range
 /// (a loaded [`Mesh`] guarantees both); the error names what is wrong otherwise, or that the
-/// backend is not compiled in.
+/// backend is not compiled in. The trace mode is [`TraceMode::from_env`] (the default unless
+/// `SHLIGHT_TRACE` is set).
 pub fn build_tracer(positions: &[[f32; 3]], triangles: &[[u32; 3]], backend: Backend) -> Result<Box<dyn RayTracer>, GeometryError> {
+    build_tracer_with(positions, triangles, backend, TraceMode::from_env()?)
+}
+
+/// [`build_tracer`] with an explicit trace mode (`SHLIGHT_TRACE` is not read).
+pub fn build_tracer_with(positions: &[[f32; 3]], triangles: &[[u32; 3]], backend: Backend, mode: TraceMode) -> Result<Box<dyn RayTracer>, GeometryError> {
     let n = positions.len();
     if let Some((f, &i)) = triangles.iter().enumerate().find_map(|(f, t)| t.iter().find(|&&i| i as usize >= n).map(|i| (f, i))) {
         return Err(GeometryError::new(format!("triangle {f} uses vertex {i}, but there are only {n} vertices")));
@@ -196,9 +280,10 @@ pub fn build_tracer(positions: &[[f32; 3]], triangles: &[[u32; 3]], backend: Bac
     let inner: Box<dyn RayTracer> = match backend {
         Backend::Obvhs => Box::new(bvh::ObvhsTracer::new(positions, triangles)),
         #[cfg(has_embree)]
-        Backend::Embree => Box::new(embree::EmbreeTracer::new(positions, triangles)?),
+        Backend::Embree => Box::new(embree::EmbreeTracer::new(positions, triangles, mode)?),
         #[cfg(not(has_embree))]
         Backend::Embree => {
+            let _ = mode;
             return Err(GeometryError::new(
                 "the Embree backend is not compiled in (install libembree-dev or set EMBREE_DIR, then rebuild; or use --backend obvhs)",
             ))
@@ -224,6 +309,9 @@ impl RayTracer for TwinResolved {
     fn build_seconds(&self) -> f64 {
         self.inner.build_seconds()
     }
+    fn trace_mode(&self) -> TraceMode {
+        self.inner.trace_mode()
+    }
     fn occluded(&self, rays: &[Ray], out: &mut [bool]) {
         self.inner.occluded(rays, out)
     }
@@ -237,6 +325,10 @@ impl Mesh {
     /// A ray tracer over this mesh's triangles (hits report indices into `self.triangles`).
     pub fn tracer(&self, backend: Backend) -> Result<Box<dyn RayTracer>, GeometryError> {
         build_tracer(&self.positions, &self.triangles, backend)
+    }
+    /// [`Mesh::tracer`] with an explicit trace mode (`SHLIGHT_TRACE` is not read).
+    pub fn tracer_with(&self, backend: Backend, mode: TraceMode) -> Result<Box<dyn RayTracer>, GeometryError> {
+        build_tracer_with(&self.positions, &self.triangles, backend, mode)
     }
 }
 
@@ -263,4 +355,19 @@ pub fn offset_origin(p: [f32; 3], geometric_normal: [f32; 3], scale: f32) -> [f3
 pub fn spawn_ray(p: [f32; 3], n: [f32; 3], dir: [f32; 3], scale: f32, tmax: f32) -> Ray {
     let side = if n[0] * dir[0] + n[1] * dir[1] + n[2] * dir[2] >= 0.0 { 1.0 } else { -1.0 };
     Ray { origin: offset_origin(p, n.map(|c| c * side), scale), dir, tmin: 0.0, tmax }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::TraceMode;
+
+    #[test]
+    fn trace_mode_names_round_trip() {
+        for m in TraceMode::ALL {
+            assert_eq!(m.name().parse::<TraceMode>().unwrap(), m);
+            assert_eq!(m.name().to_uppercase().parse::<TraceMode>().unwrap(), m);
+        }
+        let e = "packet32".parse::<TraceMode>().unwrap_err().to_string();
+        assert!(e.contains("'packet32'") && e.contains("single, packet4, packet8, packet16 or stream"), "{e}");
+    }
 }

@@ -13,7 +13,10 @@
 //! [`crate::Mesh::geometric_normal`], so the bake's front/back test agrees with this choice bit for
 //! bit), the lowest triangle index among several; when none faces the ray, the lowest index. The
 //! barycentrics are carried over corner by corner (the same point, the same weight of each corner
-//! position), and t is kept.
+//! position), and t is kept; then the barycentrics of every hit on a twin are recomputed on the
+//! reported triangle by the watertight formula ([`ShearedRay::barycentrics`]), a function of the
+//! ray and that triangle only.
+use super::tri::ShearedRay;
 use super::{Hit, Ray};
 use crate::mesh::{cross, sub};
 use rayon::prelude::*;
@@ -44,6 +47,8 @@ struct Member {
     /// The corner position keys in the triangle's own order.
     corners: [[u32; 3]; 3],
     normal: [f32; 3],
+    /// The corner points in the triangle's own order (padded to 4 floats), for the barycentrics.
+    points: [[f32; 4]; 3],
 }
 
 /// The twin groups of one mesh.
@@ -102,7 +107,8 @@ impl Twins {
                         for &(_, t) in &run[a..b] {
                             out.group_of[t as usize] = g;
                             let p = triangles[t as usize].map(|i| positions[i as usize]);
-                            out.members.push(Member { triangle: t, corners: corners(t as usize), normal: unit_geometric_normal(p) });
+                            let points = p.map(|q| [q[0], q[1], q[2], 0.0]);
+                            out.members.push(Member { triangle: t, corners: corners(t as usize), normal: unit_geometric_normal(p), points });
                         }
                         out.starts.push(out.members.len() as u32);
                     }
@@ -137,11 +143,29 @@ impl Twins {
         Hit { triangle: pick.triangle, u: weight(&pick.corners[1]), v: weight(&pick.corners[2]), t: h.t }
     }
 
-    /// [`Twins::resolve`] over a batch of closest hits.
+    /// A hit on a twin with its barycentrics recomputed on the triangle it reports by the
+    /// watertight formula ([`ShearedRay::barycentrics`]), so that they depend on the ray and the
+    /// reported triangle only, not on which twin the backend met (carried over corner by corner,
+    /// `1 − u − v` rounds differently); other hits pass unchanged.
+    #[inline]
+    fn canonical(&self, h: Hit, r: &Ray) -> Hit {
+        match self.group_of.get(h.triangle as usize) {
+            Some(&g) if g != NONE => {
+                let group = &self.members[self.starts[g as usize] as usize..self.starts[g as usize + 1] as usize];
+                let m = group.iter().find(|m| m.triangle == h.triangle).expect("the hit triangle is in its own group");
+                let [a, b, c] = &m.points;
+                let (u, v) = ShearedRay::new(r.origin, r.dir).barycentrics(a, b, c).unwrap_or((h.u, h.v));
+                Hit { u, v, ..h }
+            }
+            _ => h,
+        }
+    }
+
+    /// [`Twins::resolve`] over a batch of closest hits, then [`Twins::canonical`].
     pub(crate) fn resolve_all(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         for (r, o) in rays.iter().zip(out.iter_mut()) {
             if let Some(h) = o {
-                *h = self.resolve(*h, r.dir);
+                *h = self.canonical(self.resolve(*h, r.dir), r);
             }
         }
     }
