@@ -285,6 +285,16 @@ fn measure_methods() {
     };
     show("auto", chain_errors(Choice::Auto));
     show("quadrature", chain_errors(Choice::Quadrature));
+    for source in [128usize, 256] {
+        show(&format!("auto, source cube {source}"), chain_errors_with(Choice::Auto, |o| o.source_size = source));
+    }
+    for samples in [8192u32, 32768] {
+        for source in [64usize, 256] {
+            for bias in [1.0, 0.0] {
+                show(&format!("K&C sampling {samples}, bias {bias}, source cube {source}"), chain_errors_with(Choice::Sampling, |o| { o.samples = samples; o.lod_bias = bias; o.source_size = source; }));
+            }
+        }
+    }
     for samples in [128u32, 512, 2048] {
         show(&format!("K&C sampling {samples}, bias 1"), chain_errors_with(Choice::Sampling, |o| o.samples = samples));
         show(&format!("K&C sampling {samples}, bias 0"), chain_errors_with(Choice::Sampling, |o| { o.samples = samples; o.lod_bias = 0.0; }));

@@ -133,11 +133,14 @@ pub fn run(a: Args) -> Result<()> {
     let chain = ibl::prefilter(&map, &opts).map_err(|e| usage_or_failure(&e.to_string(), &name))?;
     let t_chain = t.elapsed().as_secs_f64();
     for (k, l) in chain.levels.iter().enumerate() {
-        let detail = match (l.sh_lmax, l.sh_estimate) {
+        let mut detail = match (l.sh_lmax, l.sh_estimate) {
             (Some(lmax), Some(e)) => format!(" (lmax {lmax}, estimated error {:.2} %)", 100.0 * e),
             (None, Some(e)) => format!(" (SH estimate {:.2} % over target)", 100.0 * e),
             _ => String::new(),
         };
+        if let Some((lmax, e)) = l.tail {
+            detail.push_str(&format!(" (tail in SH to lmax {lmax}, estimated error {:.1e} %)", 100.0 * e));
+        }
         eprintln!("shlight: mip {k}: {0}x{0}, roughness {1:.3}: {2}{detail}, {3:.3} s", l.size(), l.roughness, l.method.name(), l.seconds);
     }
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();

@@ -28,11 +28,21 @@ pub fn kernel(t: f64, alpha: f64) -> f64 {
 }
 
 /// Normalized convolution factors `f_l` (l = 0..=lmax, `f_0 = 1`) of the prefilter kernel.
-///
-/// Integrated over θ ∈ [0, π/2] (`dt = sin θ dθ`) by composite Gauss–Legendre on panels whose
-/// edges grow quadratically from θ = 0, so that the lobe (width ≈ 2α) and the Legendre
-/// oscillations (period ≈ 2π/l) get many nodes at any α ≥ 1e-3 and l ≤ a few hundred.
 pub fn zonal_factors(alpha: f64, lmax: usize) -> Vec<f64> {
+    let m = kernel_moments(alpha, lmax, |_| 1.0);
+    let norm = m[0];
+    m.iter().map(|v| v / norm).collect()
+}
+
+/// The unnormalized Legendre moments `m_l = ∫₀^{π/2} K(cos θ) w(θ) P_l(cos θ) sin θ dθ` of the
+/// kernel times a window `w(θ)` (θ the angle from R, radians); `2π m_0` is the window's share of
+/// `∫ K dω`, and `m_l / m_0(w = 1)` the Funk–Hecke factors of the windowed kernel.
+///
+/// Integrated by composite Gauss–Legendre on panels whose edges grow quadratically from θ = 0,
+/// so that the lobe (width ≈ 2α) and the Legendre oscillations (period ≈ 2π/l) get many nodes at
+/// any α ≥ 1e-3 and l ≤ a few hundred (the window should be smooth on the scale of a panel,
+/// ≈ 0.02 rad at θ = 0.3).
+pub fn kernel_moments(alpha: f64, lmax: usize, window: impl Fn(f64) -> f64) -> Vec<f64> {
     let panels = 64 + lmax / 2;
     let (gx, gw) = shlight_sh::quadrature::gauss_legendre(8);
     let mut acc = vec![0.0; lmax + 1];
@@ -42,7 +52,7 @@ pub fn zonal_factors(alpha: f64, lmax: usize) -> Vec<f64> {
         for (x, w) in gx.iter().zip(&gw) {
             let th = 0.5 * (a + b) + 0.5 * (b - a) * x;
             let t = th.cos();
-            let weight = 0.5 * (b - a) * w * th.sin() * kernel(t, alpha);
+            let weight = 0.5 * (b - a) * w * th.sin() * kernel(t, alpha) * window(th);
             // Bonnet's recurrence for P_l(t).
             let (mut p0, mut p1) = (1.0, t);
             acc[0] += weight;
@@ -58,8 +68,7 @@ pub fn zonal_factors(alpha: f64, lmax: usize) -> Vec<f64> {
             }
         }
     }
-    let norm = acc[0];
-    acc.iter().map(|v| v / norm).collect()
+    acc
 }
 
 /// The `i`-th of `n` Hammersley points in [0, 1)²: `(i/n, radical inverse of i in base 2)`.
@@ -136,6 +145,35 @@ mod tests {
             }
             for l in 0..=12 {
                 assert!((f[l] - num[l] / den).abs() < 2e-5, "alpha {alpha} l {l}: {} vs {}", f[l], num[l] / den);
+            }
+        }
+    }
+
+    #[test]
+    fn windowed_moments_match_a_direct_sum() {
+        // A raised-cosine window between 0.15 and 0.45 rad, against the midpoint rule in θ.
+        let window = |th: f64| if th < 0.15 { 1.0 } else if th > 0.45 { 0.0 } else { 0.5 * (1.0 + (PI * (th - 0.15) / 0.3).cos()) };
+        for alpha in [0.0156, 0.09] {
+            let m = kernel_moments(alpha, 8, window);
+            let n = 2_000_000;
+            let mut want = [0.0; 9];
+            for k in 0..n {
+                let th = 0.5 * PI * (k as f64 + 0.5) / n as f64;
+                let t = th.cos();
+                let w = kernel(t, alpha) * window(th) * th.sin() * 0.5 * PI / n as f64;
+                let (mut p0, mut p1) = (1.0, t);
+                want[0] += w;
+                want[1] += w * t;
+                for (l, slot) in want.iter_mut().enumerate().skip(2) {
+                    let lf = l as f64;
+                    let p2 = ((2.0 * lf - 1.0) * t * p1 - (lf - 1.0) * p0) / lf;
+                    *slot += w * p2;
+                    p0 = p1;
+                    p1 = p2;
+                }
+            }
+            for l in 0..=8 {
+                assert!((m[l] - want[l]).abs() < 1e-6 * want[0], "alpha {alpha} l {l}: {} vs {}", m[l], want[l]);
             }
         }
     }

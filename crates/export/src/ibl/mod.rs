@@ -158,6 +158,9 @@ pub struct Level {
     /// The SH path's estimated relative RMS error at the highest allowed band (what the choice
     /// was made on; `None` for mip 0).
     pub sh_estimate: Option<f64>,
+    /// The filtered quadrature's SH tail ([`core_window`]): its band and the estimated relative
+    /// RMS error (of the whole mip) of the bands dropped beyond it.
+    pub tail: Option<(usize, f64)>,
     /// Six faces, `+X −X +Y −Y +Z −Z`, OpenGL/KTX orientation, linear radiance.
     pub faces: Vec<Image>,
     /// Wall-clock seconds this mip took (the shared projection and pyramid not included).
@@ -213,53 +216,39 @@ pub fn prefilter(map: &EnvMap, opts: &PrefilterOptions) -> Result<Chain, ExportE
         let started = std::time::Instant::now();
         if k == 0 {
             let faces = resample(map, Layout::Faces, opts.size, opts.size, 4).map_err(err)?.into_images();
-            levels.push(Level { roughness, method: Method::Source, sh_lmax: None, sh_estimate: None, faces, seconds: started.elapsed().as_secs_f64() });
+            levels.push(Level { roughness, method: Method::Source, sh_lmax: None, sh_estimate: None, tail: None, faces, seconds: started.elapsed().as_secs_f64() });
             continue;
         }
         let alpha = ggx::alpha_of_roughness(roughness);
         let pyramid = pyramid.as_ref().expect("built for levels > 1");
-        let mut level = match opts.choice {
-            Choice::Plain => Level {
-                roughness,
-                method: Method::PlainSampling,
-                sh_lmax: None,
-                sh_estimate: None,
-                faces: pyramid.sample(n, alpha, opts.plain_samples, None),
-                seconds: 0.0,
-            },
-            Choice::Quadrature => Level {
-                roughness,
-                method: Method::FilteredQuadrature,
-                sh_lmax: None,
-                sh_estimate: None,
-                faces: pyramid.quadrature(n, alpha, opts.rings),
-                seconds: 0.0,
-            },
-            Choice::Sampling => Level {
-                roughness,
-                method: Method::FilteredSampling,
-                sh_lmax: None,
-                sh_estimate: None,
-                faces: pyramid.sample(n, alpha, opts.samples, Some(opts.lod_bias)),
-                seconds: 0.0,
-            },
+        let mut level = Level { roughness, method: Method::FilteredQuadrature, sh_lmax: None, sh_estimate: None, tail: None, faces: Vec::new(), seconds: 0.0 };
+        match opts.choice {
+            Choice::Plain => {
+                level.method = Method::PlainSampling;
+                level.faces = pyramid.sample(n, alpha, opts.plain_samples, None);
+            }
+            Choice::Sampling => {
+                level.method = Method::FilteredSampling;
+                level.faces = pyramid.sample(n, alpha, opts.samples, Some(opts.lod_bias));
+            }
+            Choice::Quadrature => {
+                let (faces, tail) = quadrature_faces(pyramid, &radiance_sh, &energy, n, alpha, opts.rings)?;
+                (level.faces, level.tail) = (faces, Some(tail));
+            }
             Choice::Auto => {
                 let factors = ggx::zonal_factors(alpha, 8 * opts.sh_lmax.max(2));
                 let (lmax, estimate) = choose_band(&factors, &energy, opts.sh_lmax, opts.sh_target);
+                level.sh_estimate = Some(estimate);
                 if estimate <= opts.sh_target {
-                    Level { roughness, method: Method::Sh, sh_lmax: Some(lmax), sh_estimate: Some(estimate), faces: sh_faces(&radiance_sh, &factors, lmax, n)?, seconds: 0.0 }
+                    level.method = Method::Sh;
+                    level.sh_lmax = Some(lmax);
+                    level.faces = sh_faces(&radiance_sh, &factors, lmax, n)?;
                 } else {
-                    Level {
-                        roughness,
-                        method: Method::FilteredQuadrature,
-                        sh_lmax: None,
-                        sh_estimate: Some(estimate),
-                        faces: pyramid.quadrature(n, alpha, opts.rings),
-                seconds: 0.0,
-                    }
+                    let (faces, tail) = quadrature_faces(pyramid, &radiance_sh, &energy, n, alpha, opts.rings)?;
+                    (level.faces, level.tail) = (faces, Some(tail));
                 }
             }
-        };
+        }
         level.seconds = started.elapsed().as_secs_f64();
         levels.push(level);
     }
@@ -276,9 +265,7 @@ pub fn band_energy(c: &ShCoeffs) -> Vec<f64> {
 /// `factors` run past `lmax`; `energy` holds the bands up to the projection order `P = lmax`,
 /// extrapolated as `e_P (P/l)²` beyond.
 pub fn choose_band(factors: &[f64], energy: &[f64], lmax: usize, target: f64) -> (usize, f64) {
-    let p = energy.len() - 1;
-    let e = |l: usize| if l <= p { energy[l] } else { energy[p] * (p as f64 / l as f64).powi(2) };
-    let terms: Vec<f64> = factors.iter().enumerate().map(|(l, f)| f * f * e(l)).collect();
+    let terms = band_terms(factors, energy);
     let total: f64 = terms.iter().sum();
     if total <= 0.0 {
         return (0, 0.0);
@@ -295,6 +282,72 @@ pub fn choose_band(factors: &[f64], energy: &[f64], lmax: usize, target: f64) ->
         }
     }
     (lmax, estimate(lmax.min(terms.len() - 1)))
+}
+
+/// `f_l² e_l` for every band of `factors`, `e_l` the lighting's band energy up to the projection
+/// order `P` and `e_P (P/l)²` beyond.
+fn band_terms(factors: &[f64], energy: &[f64]) -> Vec<f64> {
+    let p = energy.len() - 1;
+    let e = |l: usize| if l <= p { energy[l] } else { energy[p] * (p as f64 / l as f64).powi(2) };
+    factors.iter().enumerate().map(|(l, f)| f * f * e(l)).collect()
+}
+
+/// Inner and outer angle (radians from R) of the split between the filtered quadrature (the
+/// lobe's core) and SH (its tail): [`core_window`].
+pub const CORE_SPLIT: (f64, f64) = (0.15, 0.45);
+
+/// The core's share `w(θ)` of the lobe at angle θ from R, a raised-cosine partition of unity:
+/// 1 below `CORE_SPLIT.0`, 0 above `CORE_SPLIT.1`, `½(1 + cos(π(θ − θ₀)/(θ₁ − θ₀)))` between.
+/// The tail `1 − w` is smooth (C¹) and the kernel there is slowly varying, so its convolution is
+/// nearly band-limited: for the GGX lobes at r ≤ 0.25 the bands beyond 48 hold less than 1e-5 of
+/// the prefiltered map's RMS (estimate of [`quadrature_faces`], printed per mip).
+pub fn core_window(theta: f64) -> f64 {
+    let (t0, t1) = CORE_SPLIT;
+    if theta <= t0 {
+        1.0
+    } else if theta >= t1 {
+        0.0
+    } else {
+        0.5 * (1.0 + (PI * (theta - t0) / (t1 - t0)).cos())
+    }
+}
+
+/// The filtered-quadrature mip at `alpha`: `P = F · Q + T`, where `Q` is the normalized filtered
+/// quadrature of the core `K w` ([`quadrature_nodes`], θ < `CORE_SPLIT.1`), `F = ∫K w / ∫K` its
+/// exact share of the lobe, and `T` the tail `K (1 − w)` convolved in SH: `T_lm = g_l L_lm`,
+/// `g_l = ∫ K (1 − w) P_l / ∫ K` (Funk–Hecke, [`ggx::kernel_moments`]) up to the projection order
+/// of `radiance`. Also returns that order and the estimated relative RMS of the bands dropped
+/// beyond it (the [`choose_band`] estimate of the tail, relative to the whole mip).
+fn quadrature_faces(pyramid: &Pyramid, radiance: &ShCoeffs, energy: &[f64], n: usize, alpha: f64, rings: usize) -> Result<(Vec<Image>, (usize, f64)), ExportError> {
+    let err = |e: shlight_sh::ShError| ExportError::Value(e.to_string());
+    let lmax = radiance.lmax();
+    let full = ggx::kernel_moments(alpha, 4 * lmax, |_| 1.0);
+    let core_share = ggx::kernel_moments(alpha, 0, core_window)[0] / full[0];
+    let tail: Vec<f64> = ggx::kernel_moments(alpha, 4 * lmax, |th| 1.0 - core_window(th)).iter().map(|m| m / full[0]).collect();
+    let dropped: f64 = band_terms(&tail, energy)[lmax + 1..].iter().sum();
+    let total: f64 = band_terms(&full.iter().map(|m| m / full[0]).collect::<Vec<f64>>(), energy).iter().sum();
+    let estimate = if total > 0.0 { (dropped / total).sqrt() } else { 0.0 };
+    let mut c = radiance.clone();
+    c.scale_bands(&tail[..=lmax]).map_err(err)?;
+    let ch = c.channels();
+    let s = pyramid.size() as f64;
+    let core = pyramid.filter(n, &quadrature_nodes(alpha, rings, 4.0 * PI / (6.0 * s * s), CORE_SPLIT.1, core_window));
+    let faces = core
+        .into_iter()
+        .zip(face_directions(n))
+        .map(|(im, dirs)| {
+            let mut t = vec![0.0; dirs.len() * ch];
+            c.eval_batch(&dirs, &mut t).map_err(err)?;
+            let data = im
+                .data()
+                .chunks_exact(3)
+                .zip(t.chunks_exact(ch))
+                .flat_map(|(q, tv)| [0, 1, 2].map(|k| (core_share * q[k] as f64 + tv[k.min(ch - 1)]).max(0.0) as f32))
+                .collect();
+            Image::from_data(n, n, data).map_err(|e| ExportError::Value(e.to_string()))
+        })
+        .collect::<Result<Vec<Image>, ExportError>>()?;
+    Ok((faces, (lmax, estimate)))
 }
 
 /// Texel-centre directions of the six `n×n` faces (OpenGL orientation), face by face, row-major.
@@ -343,24 +396,26 @@ impl Pyramid {
         self.levels[0].face_size().expect("faces")
     }
 
-    /// Trilinear look-up at a fractional level (clamped to the pyramid).
+    /// Trilinear look-up at a fractional level (clamped to the pyramid): bilinear within the
+    /// face the direction hits (clamped at its edges) on the two levels around `lod`.
     pub fn lookup(&self, dir: [f64; 3], lod: f64) -> [f64; 3] {
         let top = (self.levels.len() - 1) as f64;
         let lod = lod.clamp(0.0, top);
         let j = lod.floor() as usize;
         let f = lod - j as f64;
-        let a = self.levels[j].lookup(dir);
+        // The face and its (s, t) once for both levels (what EnvMap::lookup does per level).
+        let (face, s, t) = shlight_maps::CubeFace::from_dir(dir);
+        let at = |j: usize| {
+            let im = &self.levels[j].images()[face as usize];
+            let n = im.width() as f64;
+            im.bilinear((s + 1.0) * 0.5 * n - 0.5, (t + 1.0) * 0.5 * n - 0.5, false)
+        };
+        let a = at(j);
         if f == 0.0 || j + 1 >= self.levels.len() {
             return [a[0] as f64, a[1] as f64, a[2] as f64];
         }
-        let b = self.levels[j + 1].lookup(dir);
+        let b = at(j + 1);
         [0, 1, 2].map(|k| (1.0 - f) * a[k] as f64 + f * b[k] as f64)
-    }
-
-    /// Filtered-quadrature prefilter of six `n×n` faces at `alpha` ([`quadrature_nodes`]).
-    pub fn quadrature(&self, n: usize, alpha: f64, rings: usize) -> Vec<Image> {
-        let s = self.size() as f64;
-        self.filter(n, &quadrature_nodes(alpha, rings, 4.0 * PI / (6.0 * s * s)))
     }
 
     /// Importance-sampled prefilter of six `n×n` faces at `alpha` with `samples` per texel;
@@ -368,7 +423,8 @@ impl Pyramid {
     /// level 0. Each sample weighs `n·l`.
     pub fn sample(&self, n: usize, alpha: f64, samples: u32, lod_bias: Option<f64>) -> Vec<Image> {
         let lobe = ggx::sample_directions(alpha, samples);
-        // Texel solid angle of level 0 (the cube's mean) and each sample's solid angle 1/(N pdf).
+        // Texel solid angle of level 0 (the cube's mean) and each sample's solid angle 1/(N pdf),
+        // N the samples drawn (those dropped below the horizon included: the pdf is over all N).
         let s = self.size() as f64;
         let omega_p = 4.0 * PI / (6.0 * s * s);
         let nodes: Vec<Node> = lobe
@@ -377,7 +433,7 @@ impl Pyramid {
                 dir: x.dir,
                 weight: x.n_dot_l,
                 lod: match lod_bias {
-                    Some(bias) => (0.5 * (1.0 / (lobe.len() as f64 * x.pdf) / omega_p).log2() + bias).max(0.0),
+                    Some(bias) => (0.5 * (1.0 / (samples as f64 * x.pdf) / omega_p).log2() + bias).max(0.0),
                     None => 0.0,
                 },
             })
@@ -423,39 +479,68 @@ struct Node {
     lod: f64,
 }
 
-/// The nodes of the filtered quadrature at `alpha` for a pyramid whose level-0 texels subtend
-/// `omega_p`: `rings` rings in θ_l ∈ [0, π/2] whose edges are the lobe's quantiles (equal mass
-/// of `D(n·h)(n·h)` between edges: `θ_l = 2θ_h`, `cos²θ_h = (1 − u)/(1 + (α² − 1)u)` at
-/// `u = k/rings · u_end`, `u_end` the mass inside θ_h = π/4; rings wider than 0.07 rad split
-/// evenly), each ring cut into `N_φ ≈ 2π sin θ / Δθ` (at most 64) cells; a node at each cell's centre weighs `K(θ) sin θ Δθ Δφ` and reads the
-/// level whose texel spans the cell's longer side `s`, `½ log2(s²/Ω_p)`.
-fn quadrature_nodes(alpha: f64, rings: usize, omega_p: f64) -> Vec<Node> {
+/// The nodes of the filtered quadrature at `alpha` of the kernel times `window(θ)`, over
+/// θ ∈ [0, `theta_max`], for a pyramid whose level-0 texels subtend `omega_p`.
+///
+/// Ring edges in θ_l are the lobe's mass quantiles (equal mass of `D(n·h)(n·h)` between edges:
+/// `θ_l = 2θ_h`, `cos²θ_h = (1 − u)/(1 + (α² − 1)u)` at `u = k/rings · u_end`, `u_end` the mass
+/// inside θ_h = π/4), an edge closer than one level-0 texel side `√Ω_p` to the previous one skipped
+/// (no cell smaller than what the source resolves), rings wider than `MAX_RING` split evenly.
+/// Each ring is cut into `N_φ ≈ 2π sin θ / Δθ` (3..=`MAX_PHI`) cells; its node sits at the ring's
+/// weighted mean angle and weighs the ring's exact share `Δφ ∫ K w sin θ dθ` (8-point
+/// Gauss–Legendre over the ring), and reads the level whose texel spans the cell's longer side
+/// `s`, `½ log2(s²/Ω_p)`.
+fn quadrature_nodes(alpha: f64, rings: usize, omega_p: f64, theta_max: f64, window: impl Fn(f64) -> f64) -> Vec<Node> {
     let a2 = alpha * alpha;
     let c_end2 = (0.25 * PI).cos().powi(2);
     let u_end = (1.0 - c_end2) / (1.0 + (a2 - 1.0) * c_end2);
     let theta_l = |u: f64| 2.0 * ((1.0 - u) / (1.0 + (a2 - 1.0) * u)).sqrt().clamp(-1.0, 1.0).acos();
-    // Ring edges: the lobe's mass quantiles, refined so that no ring is wider than MAX_RING.
     const MAX_RING: f64 = 0.07;
     const MAX_PHI: usize = 64;
+    let min_ring = omega_p.sqrt();
+    let theta_max = theta_max.min(0.5 * PI);
     let mut edges = vec![0.0];
     for k in 1..=rings {
-        let t = theta_l(u_end * k as f64 / rings as f64).min(0.5 * PI);
         let last = *edges.last().expect("non-empty");
+        if last >= theta_max {
+            break;
+        }
+        let t = theta_l(u_end * k as f64 / rings as f64).min(theta_max);
+        if t - last < min_ring && t < theta_max {
+            continue;
+        }
         let pieces = ((t - last) / MAX_RING).ceil().max(1.0) as usize;
         for p in 1..=pieces {
             edges.push(last + (t - last) * p as f64 / pieces as f64);
         }
     }
+    if *edges.last().expect("non-empty") < theta_max {
+        let last = *edges.last().expect("non-empty");
+        let pieces = ((theta_max - last) / MAX_RING).ceil().max(1.0) as usize;
+        for p in 1..=pieces {
+            edges.push(last + (theta_max - last) * p as f64 / pieces as f64);
+        }
+    }
+    let (gx, gw) = shlight_sh::quadrature::gauss_legendre(8);
     let mut nodes = Vec::new();
     for w in edges.windows(2) {
         let (t0, t1) = (w[0], w[1]);
         let dth = t1 - t0;
-        let th = 0.5 * (t0 + t1);
+        // The ring's mass ∫ K w sin θ dθ and its mean angle.
+        let (mut mass, mut moment) = (0.0, 0.0);
+        for (x, g) in gx.iter().zip(&gw) {
+            let th = 0.5 * (t0 + t1) + 0.5 * dth * x;
+            let m = 0.5 * dth * g * ggx::kernel(th.cos(), alpha) * window(th) * th.sin();
+            mass += m;
+            moment += m * th;
+        }
+        if mass <= 0.0 {
+            continue;
+        }
+        let th = moment / mass;
         let n_phi = ((2.0 * PI * th.sin() / dth).round() as usize).clamp(3, MAX_PHI);
         let dphi = 2.0 * PI / n_phi as f64;
-        // Exact solid angle of the cell: Δφ (cos t0 − cos t1).
-        let omega = dphi * (t0.cos() - t1.cos());
-        let weight = ggx::kernel(th.cos(), alpha) * omega;
+        let weight = mass * dphi;
         // The look-up covers the cell's longer side (cells are square up to MAX_PHI).
         let side = dth.max(th.sin() * dphi);
         let lod = (0.5 * (side * side / omega_p).log2()).max(0.0);
