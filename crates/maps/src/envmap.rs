@@ -446,7 +446,7 @@ fn disc_row_weights(layout: Layout, w: usize, y: usize, out: &mut [f64]) {
 
 /// Face-local coordinate (s or t, in [−1, 1]) of the centre of texel `k` of an `n`-texel side.
 #[inline]
-fn cube_centre(n: usize, k: usize) -> f64 {
+pub(crate) fn cube_centre(n: usize, k: usize) -> f64 {
     2.0 * (k as f64 + 0.5) / n as f64 - 1.0
 }
 
@@ -469,7 +469,7 @@ fn cube_dir(face: CubeFace, s: f64, t: f64, rotated_180: bool) -> [f64; 3] {
 /// `D(s) = atan2(s (t1 r0 − t0 r1), r0 r1 + s² t0 t1)`, `r_i = √(1+s²+t_i²)`, whose second
 /// argument is positive (`r0 r1 ≥ 1+s² > s² |t0 t1|`). One arc tangent a texel instead of four,
 /// and no cancellation of O(1) terms into an O(h²) result.
-fn cube_row_weights(n: usize, b: usize, out: &mut [f64]) {
+pub(crate) fn cube_row_weights(n: usize, b: usize, out: &mut [f64]) {
     let h = 2.0 / n as f64;
     let t0 = b as f64 * h - 1.0;
     let t1 = t0 + h;
@@ -616,7 +616,7 @@ impl AngularRow {
 
 /// Whether the CPU has AVX2 and FMA (looked up once).
 #[cfg(target_arch = "x86_64")]
-fn has_avx2_fma() -> bool {
+pub(crate) fn has_avx2_fma() -> bool {
     static HAS: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     *HAS.get_or_init(|| std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"))
 }
@@ -695,7 +695,7 @@ fn sliver_candidates(w: usize, i: usize) -> Vec<std::ops::RangeInclusive<usize>>
 /// equal-area map), the few cut by the rim the exact [`disc_area`]; slivers are looked for only
 /// near the rim ([`sliver_candidates`]); directions come from [`AngularDirSeries`] (angular) or
 /// `(u s, v s, 1 − 2ρ)`, `s = 2√(1−ρ)` (mirror ball).
-fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [[f64; 3]], weights: &mut [f64]) {
+pub(crate) fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [[f64; 3]], weights: &mut [f64]) {
     let half = w as f64 / 2.0;
     let (u_edge0, _, v0, v1) = sa::disc_texel_rect(w, y, 0);
     let du = 2.0 / w as f64;

@@ -24,6 +24,7 @@ pub mod layout;
 pub mod limits;
 pub mod load;
 pub mod project;
+mod project_symmetric;
 pub mod reconstruct;
 pub mod sanitize;
 pub mod solid_angle;

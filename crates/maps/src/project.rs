@@ -59,7 +59,7 @@ pub struct ProjectOptions<'a> {
 }
 
 impl ProjectOptions<'_> {
-    fn is_cancelled(&self) -> bool {
+    pub(crate) fn is_cancelled(&self) -> bool {
         self.cancelled.is_some_and(|c| c())
     }
 }
@@ -134,6 +134,17 @@ fn sum_in_order(partials: Vec<Vec<f64>>, len: usize) -> Vec<f64> {
 const CHUNK: usize = 64;
 
 fn project_per_texel(map: &EnvMap, opts: &ProjectOptions) -> Vec<f64> {
+    // Cube and disc layouts: the geometry shared by symmetry, the sums vectorized
+    // (`project_symmetric`); lat-long maps (and a basis it cannot mirror) texel by texel here.
+    if let Some(c) = crate::project_symmetric::project(map, opts) {
+        return c;
+    }
+    project_texel_by_texel(map, opts)
+}
+
+/// The per-texel sum one texel at a time: each row's geometry, the basis of 64 texels at a
+/// time, accumulated in f64.
+fn project_texel_by_texel(map: &EnvMap, opts: &ProjectOptions) -> Vec<f64> {
     let lmax = opts.lmax;
     let n = num_coeffs(lmax);
     let blocks = row_blocks(map, n);
