@@ -44,7 +44,7 @@ use crate::error::TransferError;
 pub use crate::format::BackFaces;
 use crate::format::{check_finite, mesh_hash, Mode, PrtFile, PrtHeader, FLAG_GLOSSY_INTERREFLECTED, FLAG_MESH_ALBEDO, FLAG_TWO_SIDED, FLAG_WELDED};
 use crate::progress::Progress;
-use crate::sampling::{cosine_hemisphere, uniform_sphere, GLOSSY_STREAM_SALT};
+use crate::sampling::{cosine_hemisphere, cosine_hemisphere_sobol, sobol_seed, uniform_sphere, uniform_sphere_sobol, GLOSSY_STREAM_SALT};
 use crate::{MAX_GLOSSY_LMAX, MAX_LMAX, MAX_SAMPLES};
 use rayon::prelude::*;
 use shlight_geometry::{spawn_ray, Hit, Mesh, Ray, RayTracer};
@@ -71,6 +71,10 @@ pub enum Sampler {
     /// Stratified, seeded: cosine-weighted over the normal's hemisphere (diffuse), uniform over
     /// the sphere (glossy); see [`crate::sampling`].
     Stratified,
+    /// Owen-scrambled Sobol points per vertex (the same two maps and weights as
+    /// [`Sampler::Stratified`], the scramble seeded from the same per-vertex streams); see
+    /// [`crate::sampling`]. Written as sampler 2 in the `.prt` header.
+    Sobol,
     /// The same caller-given rule (directions and solid-angle weights summing to 4π, e.g. a
     /// Gauss–Legendre product rule) at every vertex, for both passes. `samples` is ignored.
     Rule(SphereQuadrature),
@@ -190,7 +194,7 @@ pub fn check_options(mesh: &Mesh, o: &BakeOptions) -> Result<(usize, usize, usiz
         ));
     }
     let (ns, ng) = match &o.sampler {
-        Sampler::Stratified => (o.samples, o.glossy_samples.unwrap_or(o.samples)),
+        Sampler::Stratified | Sampler::Sobol => (o.samples, o.glossy_samples.unwrap_or(o.samples)),
         Sampler::Rule(r) => (r.len(), r.len()),
     };
     if o.mode != Mode::Unshadowed && !(1..=MAX_SAMPLES).contains(&ns) {
@@ -277,6 +281,11 @@ fn diffuse_set(v: usize, n: [f32; 3], o: &BakeOptions, stream_seed: u64, ns: usi
             cosine_hemisphere(n, &mut Rng::stream(stream_seed, v as u64), dirs);
             w.resize(ns, PI / ns as f32);
         }
+        Sampler::Sobol => {
+            dirs.resize(ns, [0.0; 3]);
+            cosine_hemisphere_sobol(n, sobol_seed(&mut Rng::stream(stream_seed, v as u64)), dirs);
+            w.resize(ns, PI / ns as f32);
+        }
         Sampler::Rule(r) => {
             for (d, &wt) in r.dirs.iter().zip(&r.weights) {
                 let d = [d[0] as f32, d[1] as f32, d[2] as f32];
@@ -298,6 +307,11 @@ fn glossy_set(v: usize, o: &BakeOptions, ng: usize, dirs: &mut Vec<[f32; 3]>, w:
         Sampler::Stratified => {
             dirs.resize(ng, [0.0; 3]);
             uniform_sphere(&mut Rng::stream(o.seed ^ GLOSSY_STREAM_SALT, v as u64), dirs);
+            w.resize(ng, 4.0 * PI / ng as f32);
+        }
+        Sampler::Sobol => {
+            dirs.resize(ng, [0.0; 3]);
+            uniform_sphere_sobol(sobol_seed(&mut Rng::stream(o.seed ^ GLOSSY_STREAM_SALT, v as u64)), dirs);
             w.resize(ng, 4.0 * PI / ng as f32);
         }
         Sampler::Rule(r) => {
@@ -1009,6 +1023,7 @@ pub fn assemble_prt(mesh: &Mesh, o: &BakeOptions, total_diffuse: Vec<f32>, gloss
         sampler: match o.sampler {
             Sampler::Stratified => 0,
             Sampler::Rule(_) => 1,
+            Sampler::Sobol => 2,
         },
         flags,
         ray_offset: if o.mode == Mode::Unshadowed { 0.0 } else { eps },

@@ -9,7 +9,15 @@
 //!   `(π/N_s) Σ f(s_k)`.
 //! * Glossy pass: **uniform** directions over the whole sphere, jittered in an `a × b` grid of
 //!   equal-area cells in (cos θ, φ); each carries weight `4π/N_s`.
+//! * **Owen-scrambled Sobol** (low discrepancy, [`shlight_sh::sobol`]): the same two maps applied to
+//!   the first `N_s` points of pair 0 of the padded Owen-scrambled Sobol sampler instead of jittered
+//!   grid points, scrambled per vertex by a 32-bit seed drawn from the vertex's stream
+//!   ([`sobol_seed`]). Every prefix of 2^k points is a (0, k, 2)-net: each of the 2^k elementary
+//!   intervals of any shape holds one point, a finer stratification than the grid's `a × b` cells
+//!   (any `N_s` works; powers of two are the nets). Both maps carry equal areas to equal measure,
+//!   so the weights are those of the stratified sets.
 use shlight_sh::rng::Rng;
+use shlight_sh::sobol::sobol_owen_2d;
 use std::f64::consts::PI;
 
 /// Salt that separates the glossy pass's streams from the diffuse pass's.
@@ -77,6 +85,37 @@ pub fn uniform_sphere(rng: &mut Rng, out: &mut [[f32; 3]]) {
     }
 }
 
+/// The 32-bit Owen-scramble seed of one vertex's Sobol set: the top half of the first draw of its
+/// stream (`Rng::stream(stream_seed, v)`, the stream the stratified set draws its jitter from).
+pub fn sobol_seed(rng: &mut Rng) -> u32 {
+    (rng.next_u64() >> 32) as u32
+}
+
+/// Fill `out` with the first `out.len()` Owen-scrambled Sobol points (pair 0, scrambled by
+/// `seed`) mapped to cosine-weighted directions about unit `n` (the map of [`cosine_hemisphere`]).
+pub fn cosine_hemisphere_sobol(n: [f32; 3], seed: u32, out: &mut [[f32; 3]]) {
+    let (t, bt) = tangent_frame(n);
+    for (k, o) in out.iter_mut().enumerate() {
+        let [u1, u2] = sobol_owen_2d(k as u32, 0, seed);
+        let r = u1.sqrt();
+        let phi = 2.0 * PI * u2;
+        let (x, y, z) = ((r * phi.cos()) as f32, (r * phi.sin()) as f32, (1.0 - u1).max(0.0).sqrt() as f32);
+        *o = [0, 1, 2].map(|c| x * t[c] + y * bt[c] + z * n[c]);
+    }
+}
+
+/// Fill `out` with the first `out.len()` Owen-scrambled Sobol points mapped to uniform directions
+/// over the sphere (the map of [`uniform_sphere`]: `z = 1 − 2u₁`, `φ = 2πu₂`).
+pub fn uniform_sphere_sobol(seed: u32, out: &mut [[f32; 3]]) {
+    for (k, o) in out.iter_mut().enumerate() {
+        let [u1, u2] = sobol_owen_2d(k as u32, 0, seed);
+        let z = 1.0 - 2.0 * u1;
+        let phi = 2.0 * PI * u2;
+        let s = (1.0 - z * z).max(0.0).sqrt();
+        *o = [(s * phi.cos()) as f32, (s * phi.sin()) as f32, z as f32];
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -114,6 +153,32 @@ mod tests {
         let m2 = c.iter().map(|x| x * x).sum::<f64>() / c.len() as f64;
         assert!((m1 - 2.0 / 3.0).abs() < 1e-3, "{m1}");
         assert!((m2 - 0.5).abs() < 1e-3, "{m2}");
+    }
+
+    #[test]
+    fn sobol_cosine_samples_integrate_cosine_moments() {
+        // As above; a (0, 12, 2)-net integrates these smooth moments far better than 1e-3.
+        let n = [0.36f32, 0.48, 0.8];
+        let mut dirs = vec![[0.0f32; 3]; 4096];
+        cosine_hemisphere_sobol(n, sobol_seed(&mut Rng::stream(7, 3)), &mut dirs);
+        let c: Vec<f64> = dirs.iter().map(|d| (d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) as f64).collect();
+        assert!(c.iter().all(|&x| x >= -1e-6));
+        let m1 = c.iter().sum::<f64>() / c.len() as f64;
+        let m2 = c.iter().map(|x| x * x).sum::<f64>() / c.len() as f64;
+        assert!((m1 - 2.0 / 3.0).abs() < 2e-4, "{m1}");
+        assert!((m2 - 0.5).abs() < 2e-4, "{m2}");
+    }
+
+    #[test]
+    fn sobol_sets_differ_per_vertex_and_are_unit() {
+        let mut a = vec![[0.0f32; 3]; 256];
+        let mut b = vec![[0.0f32; 3]; 256];
+        uniform_sphere_sobol(sobol_seed(&mut Rng::stream(1, 0)), &mut a);
+        uniform_sphere_sobol(sobol_seed(&mut Rng::stream(1, 1)), &mut b);
+        assert_ne!(a, b);
+        let mean: Vec<f64> = (0..3).map(|k| a.iter().map(|d| d[k] as f64).sum::<f64>() / 256.0).collect();
+        assert!(mean.iter().all(|m| m.abs() < 0.01), "{mean:?}");
+        assert!(a.iter().all(|d| ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - 1.0).abs() < 1e-5));
     }
 
     #[test]
