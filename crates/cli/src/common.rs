@@ -197,3 +197,81 @@ pub fn parse_float_list(what: &str, s: &str) -> Result<Vec<f64>> {
 pub fn parse_rotation_spec(spec: &str) -> Result<shlight_sh::rotation::Mat3> {
     shlight_sh::rotation::parse_spec(spec).map_err(|e| usage!("{e}"))
 }
+
+/// The PNG tone map of every command that writes images (`--tone-map`; `none` is a hidden
+/// alias of `clamp`, as [`ToneMap`](shlight_maps::io::ToneMap) reads it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ToneMapArg {
+    /// Clip to [0, 1] after the exposure.
+    #[value(alias = "none")]
+    Clamp,
+    /// x / (1 + x).
+    Reinhard,
+    /// The ACES filmic curve (Narkowicz's fit).
+    Aces,
+}
+
+impl From<ToneMapArg> for shlight_maps::io::ToneMap {
+    fn from(t: ToneMapArg) -> Self {
+        match t {
+            ToneMapArg::Clamp => shlight_maps::io::ToneMap::Clamp,
+            ToneMapArg::Reinhard => shlight_maps::io::ToneMap::Reinhard,
+            ToneMapArg::Aces => shlight_maps::io::ToneMap::Aces,
+        }
+    }
+}
+
+/// The environment-map layouts every `--layout` (the map read) and `--to` (the map written)
+/// takes, spelled out in `--help` ([possible values: …]); the other names
+/// [`Layout`](shlight_maps::Layout) reads (`probe`, `cross`, `cube`, `equirect`, …) are accepted
+/// as hidden aliases, in any case. The value is the text as given (parse it with `Layout`).
+pub fn layout_names() -> clap::builder::PossibleValuesParser {
+    use clap::builder::PossibleValue as V;
+    clap::builder::PossibleValuesParser::new([
+        V::new("angular").alias("probe"),
+        V::new("mirrorball").aliases(["mirror-ball", "sphere"]),
+        V::new("vcross").alias("cross"),
+        V::new("hcross"),
+        V::new("faces").alias("cube"),
+        V::new("latlong").aliases(["equirect", "equirectangular"]),
+    ])
+}
+
+/// [`layout_names`] read as a [`Layout`](shlight_maps::Layout).
+pub fn layout_parser() -> impl clap::builder::TypedValueParser<Value = shlight_maps::Layout> {
+    use clap::builder::TypedValueParser;
+    layout_names().try_map(|s| s.parse::<shlight_maps::Layout>().map_err(|e| e.to_string()))
+}
+
+/// The deprecated spellings in a command line: one line `warning: --old is deprecated, use
+/// --new` for each option spelled with a hidden alias of the (sub)command it belongs to (the old
+/// names kept for one release: see docs/cli.md). The subcommand path is followed through the
+/// leading words that name subcommands; everything after `--` is left alone.
+pub fn deprecation_warnings(root: &clap::Command, args: &[std::ffi::OsString]) -> Vec<String> {
+    let mut cmd = root;
+    let mut in_leaf = false;
+    let mut out = Vec::new();
+    for a in args.iter().skip(1) {
+        let Some(s) = a.to_str() else { continue };
+        if s == "--" {
+            break;
+        }
+        if let Some(flag) = s.strip_prefix("--") {
+            let name = flag.split_once('=').map_or(flag, |(n, _)| n);
+            let owner = cmd.get_arguments().find(|arg| arg.get_all_aliases().is_some_and(|al| al.contains(&name)));
+            if let Some(long) = owner.and_then(|arg| arg.get_long()) {
+                out.push(format!("warning: --{name} is deprecated, use --{long}"));
+            }
+        } else if !in_leaf && !s.starts_with('-') {
+            match cmd.find_subcommand(s) {
+                Some(sub) => cmd = sub,
+                None => in_leaf = true,
+            }
+        }
+    }
+    out
+}
+
+/// The default `--gain` of every difference image (`render-sphere --what diff`, `shrm
+/// render-sphere --what diff|panel`): |a − b| × 10, as R&H 2001's difference figures.
+pub const DIFF_GAIN: f32 = 10.0;

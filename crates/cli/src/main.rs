@@ -8,7 +8,12 @@ fn main() {
     install_panic_hook();
     install_signal_handler();
     let version: &'static str = Box::leak(shlight::version_line().into_boxed_str());
-    let matches = shlight::Cli::command().version(version).get_matches();
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    // Old spellings still parse (hidden aliases); each use is named on stderr.
+    for w in shlight::common::deprecation_warnings(&shlight::Cli::command(), &args) {
+        eprintln!("{w}");
+    }
+    let matches = shlight::Cli::command().version(version).get_matches_from(args);
     let cli = match shlight::Cli::from_arg_matches(&matches) {
         Ok(cli) => cli,
         Err(e) => e.exit(),

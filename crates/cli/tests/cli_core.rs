@@ -85,13 +85,13 @@ fn rotate_moves_a_light_and_all_spellings_agree() {
     write_coeffs(&input, 1, 1, &[vec![0.0], vec![0.0], vec![1.0], vec![0.0]]);
     let i = input.to_str().unwrap();
     // 90° about +y takes +z to +x.
-    let a = coeff_rows(&json(&shlight(&["rotate", "--coeffs", i, "--axis-angle", "0,1,0,90"])));
+    let a = coeff_rows(&json(&shlight(&["rotate", i, "--rotate", "axis-angle:0,1,0,90"])));
     assert!((a[3][0] - 1.0).abs() < 1e-12 && a[2][0].abs() < 1e-12 && a[1][0].abs() < 1e-12, "{a:?}");
-    let b = coeff_rows(&json(&shlight(&["rotate", "--coeffs", i, "--euler-zyz", "0,90,0"])));
-    let c = coeff_rows(&json(&shlight(&["rotate", "--coeffs", i, "--matrix", "0,0,1,0,1,0,-1,0,0"])));
-    let e = coeff_rows(&json(&shlight(&["rotate", "--coeffs", i, "--matrix=0,0,1,0,1,0,-1,0,0"])));
+    let b = coeff_rows(&json(&shlight(&["rotate", i, "--rotate", "euler-zyz:0,90,0"])));
+    let c = coeff_rows(&json(&shlight(&["rotate", i, "--rotate", "matrix:0,0,1,0,1,0,-1,0,0"])));
+    let e = coeff_rows(&json(&shlight(&["rotate", i, "--rotate=matrix:0,0,1,0,1,0,-1,0,0"])));
     let s = std::f64::consts::FRAC_1_SQRT_2;
-    let q = coeff_rows(&json(&shlight(&["rotate", "--coeffs", i, "--quaternion", &format!("{s},0,{s},0")])));
+    let q = coeff_rows(&json(&shlight(&["rotate", i, "--rotate", &format!("quaternion:{s},0,{s},0")])));
     for other in [&b, &c, &e, &q] {
         for k in 0..4 {
             assert!((other[k][0] - a[k][0]).abs() < 1e-12, "{other:?} vs {a:?}");
@@ -114,13 +114,13 @@ fn rotate_bad_input_writes_nothing() {
     write_coeffs(&good, 0, 1, &[vec![1.0]]);
     // Bad files fail (1); bad rotation values are usage errors (2).
     let cases: Vec<(Vec<&str>, &str, i32)> = vec![
-        (vec!["rotate", "--coeffs", wrong_rows.to_str().unwrap(), "--axis-angle", "0,1,0,10", "-o", o], "rows.json", 1),
-        (vec!["rotate", "--coeffs", missing_key.to_str().unwrap(), "--axis-angle", "0,1,0,10", "-o", o], "missing key \"lmax\"", 1),
-        (vec!["rotate", "--coeffs", malformed.to_str().unwrap(), "--axis-angle", "0,1,0,10", "-o", o], "not valid JSON", 1),
-        (vec!["rotate", "--coeffs", good.to_str().unwrap(), "--axis-angle", "0,0,0,10", "-o", o], "axis", 2),
-        (vec!["rotate", "--coeffs", good.to_str().unwrap(), "--matrix", "1,0,0,0,1,0,0,0,-1", "-o", o], "reflection", 2),
-        (vec!["rotate", "--coeffs", good.to_str().unwrap(), "--matrix", "2,0,0,0,1,0,0,0,1", "-o", o], "orthonormal", 2),
-        (vec!["rotate", "--coeffs", good.to_str().unwrap(), "-o", o], "no rotation", 2),
+        (vec!["rotate", wrong_rows.to_str().unwrap(), "--rotate", "axis-angle:0,1,0,10", "-o", o], "rows.json", 1),
+        (vec!["rotate", missing_key.to_str().unwrap(), "--rotate", "axis-angle:0,1,0,10", "-o", o], "missing key \"lmax\"", 1),
+        (vec!["rotate", malformed.to_str().unwrap(), "--rotate", "axis-angle:0,1,0,10", "-o", o], "not valid JSON", 1),
+        (vec!["rotate", good.to_str().unwrap(), "--rotate", "axis-angle:0,0,0,10", "-o", o], "axis", 2),
+        (vec!["rotate", good.to_str().unwrap(), "--rotate", "matrix:1,0,0,0,1,0,0,0,-1", "-o", o], "reflection", 2),
+        (vec!["rotate", good.to_str().unwrap(), "--rotate", "matrix:2,0,0,0,1,0,0,0,1", "-o", o], "orthonormal", 2),
+        (vec!["rotate", good.to_str().unwrap(), "-o", o], "no rotation", 2),
     ];
     for (args, want, code) in cases {
         let r = shlight(&args);
@@ -128,7 +128,7 @@ fn rotate_bad_input_writes_nothing() {
         assert!(stderr(&r).contains(want), "{args:?}: {}", stderr(&r));
     }
     // Two rotations at once is a usage error.
-    let r = shlight(&["rotate", "--coeffs", good.to_str().unwrap(), "--axis-angle", "0,1,0,1", "--euler-zyz", "0,0,0"]);
+    let r = shlight(&["rotate", good.to_str().unwrap(), "--rotate", "axis-angle:0,1,0,1", "--rotate", "euler-zyz:0,0,0"]);
     assert_eq!(r.status.code(), Some(2));
     only_files(&d, &["rows.json", "nokey.json", "malformed.json", "good.json"]);
 }
@@ -145,11 +145,11 @@ fn commands_say_what_they_wrote() {
     let cross = data.join("grace_cross.hdr").to_str().unwrap().to_string();
     let runs: Vec<(Vec<String>, String)> = vec![
         (vec!["project".into(), probe.clone(), "--lmax".into(), "2".into(), "-o".into(), c.clone()], c.clone()),
-        (vec!["rotate".into(), "--coeffs".into(), c.clone(), "--axis-angle".into(), "0,1,0,90".into(), "-o".into(), p("r.json")], p("r.json")),
+        (vec!["rotate".into(), c.clone(), "--rotate".into(), "axis-angle:0,1,0,90".into(), "-o".into(), p("r.json")], p("r.json")),
         (vec!["light".into(), "add".into(), c.clone(), "--directional".into(), "0,1,0,1,1,1".into(), "-o".into(), p("l.json")], p("l.json")),
         (vec!["irradiance".into(), c.clone(), "-o".into(), p("e.json")], p("e.json")),
         (vec!["export".into(), c.clone(), "--to".into(), "threejs".into(), "-o".into(), p("t.json")], p("t.json")),
-        (vec!["reconstruct".into(), c.clone(), "--layout".into(), "latlong".into(), "--size".into(), "32x16".into(), "-o".into(), p("m.pfm")], p("m.pfm")),
+        (vec!["reconstruct".into(), c.clone(), "--to".into(), "latlong".into(), "--size".into(), "32x16".into(), "-o".into(), p("m.pfm")], p("m.pfm")),
         (vec!["convert".into(), cross, "--to".into(), "latlong".into(), "--size".into(), "32x16".into(), "-o".into(), p("v.pfm")], p("v.pfm")),
     ];
     for (args, out) in &runs {
@@ -158,6 +158,6 @@ fn commands_say_what_they_wrote() {
         assert!(Path::new(out).is_file(), "{args:?}: no {out}");
         assert!(stderr(&o).contains(&format!("wrote {out}")), "{args:?}: stderr does not say what it wrote: {}", stderr(&o));
     }
-    let o = ok(&shlight(&["rotate", "--coeffs", &c, "--axis-angle", "0,1,0,90"])).clone();
+    let o = ok(&shlight(&["rotate", &c, "--rotate", "axis-angle:0,1,0,90"])).clone();
     assert!(!stderr(&o).contains("wrote"), "{}", stderr(&o));
 }

@@ -129,7 +129,7 @@ fn shrm_sample_shader_lookup_is_shrm_shade() {
     std::fs::write(&light, CoeffsFile::new(c, "radiance").to_json_string()).unwrap();
     for (k, brdf) in ["phong:s=16,frame=reflection", "phong:s=16,frame=normal", "phong:s=16,frame=reflection-normal"].iter().enumerate() {
         let out = d.join(format!("m{k}.shrm"));
-        let o = shlight(&["shrm", "build", light.to_str().unwrap(), "--brdf", brdf, "--lmax", "4", "--view-lmax", "6", "--size", "16", "-o", out.to_str().unwrap()]);
+        let o = shlight(&["shrm", "build", light.to_str().unwrap(), "--brdf", brdf, "--lmax", "4", "--view-lmax", "6", "--grid", "16", "-o", out.to_str().unwrap()]);
         assert!(o.status.success(), "{brdf}: {}", stderr(&o));
         let m = Shrm::from_bytes(&std::fs::read(&out).unwrap(), &out).unwrap();
         assert_eq!((m.rows, m.cols, m.view_lmax), (17, 32, 6), "{brdf}");

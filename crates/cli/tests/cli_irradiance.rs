@@ -192,7 +192,7 @@ fn irradiance_map_output() {
     let env = d.join("env.json");
     ok(&shlight(&["light", "add", "--lmax", "3", "--directional", "0,1,0,2,1,0.5", "-o", s(&env)]));
     let out = d.join("irr.pfm");
-    ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "-o", s(&out)]));
+    ok(&shlight(&["irradiance", s(&env), "--to", "latlong", "--size", "32x16", "-o", s(&out)]));
     let img = read_image(&out).unwrap();
     assert_eq!((img.width(), img.height()), (32, 16));
     // A directional light along +y at lmax 2: E = E⊥ (1/4 + t/2 + 5(3t²−1)/32), t = n_y.
@@ -312,7 +312,7 @@ fn bad_input_is_reported_and_writes_nothing() {
         (vec!["irradiance", s(&map), "--layout", "nonsense", "-o", s(&out)], "nonsense", 2),
         (vec!["irradiance", s(&map), "--reference", "--size", "7x3x", "-o", s(&outimg)], "size", 2),
         (vec!["irradiance", s(&map), "--reference", "--size", "16x8", "-o", s(&out)], "out.json", 1),
-        (vec!["irradiance", s(&map), "--map", "vcross", "--size", "10x10", "-o", s(&outimg)], "vcross", 2),
+        (vec!["irradiance", s(&map), "--to", "vcross", "--size", "10x10", "-o", s(&outimg)], "vcross", 2),
         (vec!["light", "add", s(&irr), "--directional", "0,1,0,1", "-o", s(&out)], "irr.json", 1),
         (vec!["light", "add", "--lmax", "2", "--directional", "0,0,0,1", "-o", s(&out)], "directional", 2),
         (vec!["light", "add", "--lmax", "2", "--sphere", "0,1,0,2,1", "-o", s(&out)], "contains the origin", 2),
@@ -339,8 +339,8 @@ fn irradiance_png_takes_exposure_and_tone_map() {
     let env = d.join("env.json");
     ok(&shlight(&["light", "add", "--lmax", "2", "--directional", "0,1,0,8,6,4", "-o", s(&env)]));
     let (pfm_out, png) = (d.join("irr.pfm"), d.join("irr.png"));
-    ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "-o", s(&pfm_out)]));
-    let o = ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "--exposure", "-4", "-o", s(&png)])).clone();
+    ok(&shlight(&["irradiance", s(&env), "--to", "latlong", "--size", "32x16", "-o", s(&pfm_out)]));
+    let o = ok(&shlight(&["irradiance", s(&env), "--to", "latlong", "--size", "32x16", "--exposure", "-4", "-o", s(&png)])).clone();
     assert!(stderr(&o).contains("wrote") && !stderr(&o).contains("clip"), "{}", stderr(&o));
     let (lin, img) = (read_image(&pfm_out).unwrap(), read_image(&png).unwrap());
     let mut worst = 0.0f32;
@@ -351,7 +351,7 @@ fn irradiance_png_takes_exposure_and_tone_map() {
     assert!(worst < 0.03, "PNG vs linear map × 2^-4: worst relative difference {worst}");
     // At exposure 0 most of it clips: the note names the exposure that maps the peak to 1.
     let peak = lin.data().iter().cloned().fold(0.0f32, f32::max);
-    let o = ok(&shlight(&["irradiance", s(&env), "--map", "latlong", "--size", "32x16", "-o", s(&png)])).clone();
+    let o = ok(&shlight(&["irradiance", s(&env), "--to", "latlong", "--size", "32x16", "-o", s(&png)])).clone();
     let want = format!("--exposure {:.2}", -(peak as f64).log2());
     assert!(stderr(&o).contains("clip to white") && stderr(&o).contains(&want), "{} (want {want})", stderr(&o));
     let o = shlight(&["irradiance", s(&env), "--exposure", "-3"]);

@@ -45,7 +45,7 @@ fn project_probe_and_cross_then_reconstruct_and_compare() {
         }
     }
     // Reconstruct and compare against the source map: JSON on stdout.
-    let o = shlight(&["reconstruct", &p(&d, "probe.json"), "--layout", "latlong", "--size", "64", "-o", &p(&d, "sh.exr"), "--compare", &probe("grace_probe.hdr")]);
+    let o = shlight(&["reconstruct", &p(&d, "probe.json"), "--to", "latlong", "--size", "64", "-o", &p(&d, "sh.exr"), "--compare", &probe("grace_probe.hdr")]);
     ok(&o);
     let rep: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON report");
     let rel = rep["rel_l2_all"].as_f64().unwrap();
@@ -58,7 +58,7 @@ fn project_probe_and_cross_then_reconstruct_and_compare() {
     // 128x64 is plenty for lmax 2).
     ok(&shlight(&["project", &probe("grace_probe.hdr"), "--lmax", "2", "--window", "dering", "-o", &p(&d, "dr.json")]));
     let (_, a) = coeffs(&p(&d, "dr.json"));
-    ok(&shlight(&["reconstruct", &p(&d, "dr.json"), "--layout", "latlong", "--size", "64", "-o", &p(&d, "sh.exr")]));
+    ok(&shlight(&["reconstruct", &p(&d, "dr.json"), "--to", "latlong", "--size", "64", "-o", &p(&d, "sh.exr")]));
     ok(&shlight(&["project", &p(&d, "sh.exr"), "--lmax", "2", "-o", &p(&d, "back.json")]));
     let (_, c) = coeffs(&p(&d, "back.json"));
     for (ra, rc) in a.iter().zip(&c) {
@@ -99,7 +99,7 @@ fn convert_between_layouts_keeps_the_coefficients() {
         }
     }
     // PNG output with exposure and tone map.
-    ok(&shlight(&["convert", &src, "--to", "latlong", "--size", "64", "-o", &p(&d, "ll.png"), "--exposure", "-1", "--tonemap", "aces"]));
+    ok(&shlight(&["convert", &src, "--to", "latlong", "--size", "64", "-o", &p(&d, "ll.png"), "--exposure", "-1", "--tone-map", "aces"]));
     assert!(std::fs::read(d.join("ll.png")).unwrap().starts_with(b"\x89PNG"));
 }
 
@@ -128,7 +128,7 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
         (vec![p(&d, "zero.pfm")], "zero size", 1),
         (vec![p(&d, "nan.pfm")], "NaN or infinite", 1),
         (vec![p(&d, "missing.hdr")], "missing.hdr", 1),
-        (vec![p(&d, "odd.pfm"), "--layout".into(), "octahedral".into()], "unknown layout 'octahedral'", 2),
+        (vec![p(&d, "odd.pfm"), "--layout".into(), "octahedral".into()], "invalid value 'octahedral' for '--layout", 2),
     ];
     for (args, want, code) in cases {
         let mut a = vec!["project".to_string()];

@@ -305,7 +305,7 @@ fn modes_agree_where_they_should() {
     // Rotating the light on the command line equals rotating its coefficients first.
     let (c4, c4r) = (p(&d, "grace4.json"), p(&d, "grace4r.json"));
     ok(&shlight(&["project", &light, "--lmax", "4", "-o", &c4]));
-    ok(&shlight(&["rotate", "--coeffs", &c4, "--axis-angle", "0,1,0,90", "-o", &c4r]));
+    ok(&shlight(&["rotate", &c4, "--rotate", "axis-angle:0,1,0,90", "-o", &c4r]));
     let (x, y, z) = (p(&d, "x.pfm"), p(&d, "y.pfm"), p(&d, "z.pfm"));
     let shade = |l: &str, extra: &[&str], out: &str| {
         let mut args = vec!["render", &mesh, "--light", l, "--mode", "shadowed", "--prt", &prt, "-o", out];
@@ -313,7 +313,7 @@ fn modes_agree_where_they_should() {
         args.extend_from_slice(extra);
         ok(&shlight(&args));
     };
-    shade(&c4, &["--rotate-light", "axis-angle:0,1,0,90"], &x);
+    shade(&c4, &["--rotate", "axis-angle:0,1,0,90"], &x);
     shade(&c4r, &[], &y);
     shade(&c4, &[], &z);
     let sxy = compare(&x, &y, "all");
@@ -333,12 +333,12 @@ fn modes_agree_where_they_should() {
     // same for a map built here and for a --shrm file; close to a map built from the rotated
     // coefficients (the two differ only by where the grid interpolates), far from no rotation.
     let (smr, smf, smc, shf) = (p(&d, "shrm_r.pfm"), p(&d, "shrm_f.pfm"), p(&d, "shrm_c.pfm"), p(&d, "g8.shrm"));
-    r("shrm", &["--brdf", "phong:s=8", "--rotate-light", "euler-zyz:30,60,-45"], &smr);
+    r("shrm", &["--brdf", "phong:s=8", "--rotate", "euler-zyz:30,60,-45"], &smr);
     ok(&shlight(&["shrm", "build", &light, "--brdf", "phong:s=8", "--epsilon", "0.02", "-o", &shf]));
-    r("shrm", &["--shrm", &shf, "--rotate-light", "euler-zyz:30,60,-45"], &smf);
+    r("shrm", &["--shrm", &shf, "--rotate", "euler-zyz:30,60,-45"], &smf);
     let (c8, c8r) = (p(&d, "grace_s.json"), p(&d, "grace_sr.json"));
     ok(&shlight(&["project", &light, "--lmax", "16", "-o", &c8]));
-    ok(&shlight(&["rotate", "--coeffs", &c8, "--euler-zyz", "30,60,-45", "-o", &c8r]));
+    ok(&shlight(&["rotate", &c8, "--rotate", "euler-zyz:30,60,-45", "-o", &c8r]));
     let mut args = vec!["render", &mesh, "--light", &c8r, "--mode", "shrm", "--brdf", "phong:s=8", "-o", &smc];
     args.extend_from_slice(&common);
     ok(&shlight(&args));
@@ -420,7 +420,7 @@ fn bad_input_is_refused_with_the_input_named_and_nothing_written() {
         (vec!["render", &mesh, "--light", &light, "--mode", "reference", "--spp", "0", "-o", &out], 2, "--spp"),
         (vec!["render", &mesh, "--light", &light, "--mode", "shadowed", "--spp", "4", "-o", &out], 2, "--mode reference"),
         (vec!["render", &mesh, "--light", &light, "--mode", "shadowed", "--albedo", "2", "-o", &out], 2, "--albedo"),
-        (vec!["render", &mesh, "--light", &light, "--mode", "shadowed", "--rotate-light", "axis-angle:0,0,0,30", "-o", &out], 2, "--rotate-light"),
+        (vec!["render", &mesh, "--light", &light, "--mode", "shadowed", "--rotate", "axis-angle:0,0,0,30", "-o", &out], 2, "--rotate"),
         (vec!["render", &mesh, "--light", &light, "--mode", "irradiance", "--prt", "x.prt", "-o", &out], 2, "--prt"),
         (vec!["render", &mesh, "--light", &light, "-o", &out], 2, "--mode is required"),
         (vec!["render", &mesh, "--light", &light, "--mode", "reference", "--lmax", "4", "-o", &out], 2, "--light-lmax"),

@@ -43,9 +43,9 @@ fn option_values_that_do_not_parse_exit_2_and_write_nothing() {
         (vec!["project", &probe, "--lmax", "2", "--rotate", "axis-angle:1,2", "-o", &out], "axis-angle"),
         (vec!["project", &probe, "--lmax", "2", "--rotate", "euler-zyz:a,b,c", "-o", &out], "euler-zyz"),
         (vec!["project", &probe, "--lmax", "9999", "-o", &out], "--lmax"),
-        (vec!["reconstruct", &l, "--layout", "latlong", "--size", "12xfoo", "-o", &png], "--size"),
-        (vec!["reconstruct", &l, "--layout", "latlong", "--size", "64x32", "--tonemap", "sepia", "-o", &png], "--tonemap"),
-        (vec!["rotate", "--coeffs", &l, "--axis-angle", "0,0,0,90", "-o", &out], "axis"),
+        (vec!["reconstruct", &l, "--to", "latlong", "--size", "12xfoo", "-o", &png], "--size"),
+        (vec!["reconstruct", &l, "--to", "latlong", "--size", "64x32", "--tone-map", "sepia", "-o", &png], "--tone-map"),
+        (vec!["rotate", &l, "--rotate", "axis-angle:0,0,0,90", "-o", &out], "axis"),
         (vec!["basis", "--lmax", "2", "--dir", "1,2"], "--dir"),
         (vec!["prt", "bake", &mesh, "--mode", "sideways", "-o", &prt], "--mode"),
         (vec!["prt", "bake", &mesh, "--backend", "optix", "-o", &prt], "--backend"),
@@ -102,13 +102,13 @@ fn a_per_face_output_pattern_is_all_or_nothing() {
     std::fs::create_dir(&out).unwrap();
     // The fifth face cannot be written (a folder has its name); the first four must not appear.
     std::fs::create_dir(out.join("pz.hdr")).unwrap();
-    let o = shlight(&["reconstruct", &l, "--layout", "faces", "--size", "8", "-o", &p(&out, "{face}.hdr")]);
+    let o = shlight(&["reconstruct", &l, "--to", "faces", "--size", "8", "-o", &p(&out, "{face}.hdr")]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("pz.hdr"), "{}", stderr(&o));
     assert_eq!(names(&out), ["pz.hdr"], "a failed per-face write left files behind");
     // With the obstacle gone all six are written.
     std::fs::remove_dir(out.join("pz.hdr")).unwrap();
-    ok(&shlight(&["reconstruct", &l, "--layout", "faces", "--size", "8", "-o", &p(&out, "{face}.hdr")]));
+    ok(&shlight(&["reconstruct", &l, "--to", "faces", "--size", "8", "-o", &p(&out, "{face}.hdr")]));
     assert_eq!(names(&out), ["nx.hdr", "ny.hdr", "nz.hdr", "px.hdr", "py.hdr", "pz.hdr"]);
 }
 
@@ -158,7 +158,7 @@ fn outputs_are_byte_identical_on_one_and_two_threads_and_across_runs() {
         ok(&shlight_threads(threads, &["project", &probe, "--lmax", "6", "-o", &f("light.json")]));
         ok(&shlight_threads(threads, &["prt", "bake", &mesh, "--mode", "shadowed", "--samples", "64", "--lmax", "3", "--glossy", "--glossy-samples", "32", "--seed", "3", "-q", "-o", &f("s.prt")]));
         ok(&shlight_threads(threads, &["prt", "compress", &f("s.prt"), "--clusters", "4", "--pca", "2", "-o", &f("s.cpca")]));
-        ok(&shlight_threads(threads, &["shrm", "build", &probe, "--brdf", "phong:s=16", "--lmax", "6", "--size", "16", "-o", &f("p.shrm")]));
+        ok(&shlight_threads(threads, &["shrm", "build", &probe, "--brdf", "phong:s=16", "--lmax", "6", "--grid", "16", "-o", &f("p.shrm")]));
         ["light.json", "s.prt", "s.cpca", "p.shrm"].iter().map(|n| std::fs::read(f(n)).unwrap()).collect()
     };
     let one = run("one", "1");
@@ -179,9 +179,9 @@ fn one_output_size_cap_and_message_everywhere() {
     let hdr = p(&d, "x.hdr");
     let png = p(&d, "x.png");
     let cases: Vec<Vec<&str>> = vec![
-        vec!["reconstruct", &l, "--layout", "latlong", "--size", "100000x100000", "-o", &hdr],
+        vec!["reconstruct", &l, "--to", "latlong", "--size", "100000x100000", "-o", &hdr],
         vec!["convert", &probe, "--to", "latlong", "--size", "100000x100000", "-o", &hdr],
-        vec!["irradiance", &l, "--map", "latlong", "--size", "100000x100000", "-o", &hdr],
+        vec!["irradiance", &l, "--to", "latlong", "--size", "100000x100000", "-o", &hdr],
         vec!["render", &mesh, "--light", &l, "--mode", "unshadowed", "--size", "100000x100000", "-o", &png],
         vec!["render-sphere", &l, "--what", "diffuse-sh", "--size", "100000", "-o", &png],
     ];

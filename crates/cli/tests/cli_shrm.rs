@@ -62,7 +62,7 @@ fn build_eval_and_energy_conservation_from_coefficients() {
     let d = tmpdir("shrm-coeffs");
     let c = coeffs_file(&d, "const.json", 0.75, 0.0);
     let out = d.join("p.shrm");
-    let o = shlight(&["shrm", "build", s(&c), "--brdf", "phong:s=8", "--lmax", "6", "--size", "12", "-o", s(&out)]);
+    let o = shlight(&["shrm", "build", s(&c), "--brdf", "phong:s=8", "--lmax", "6", "--grid", "12", "-o", s(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("P_L = 6 (given)") && stderr(&o).contains("P_B = 0 (chosen)"), "{}", stderr(&o));
     // Constant light 0.75 through normalized Phong: 0.75 everywhere.
@@ -105,9 +105,9 @@ fn map_build_matches_brute_force_and_reference_maps() {
     let m = pfm_map(&d);
     let a = d.join("a.shrm");
     let b = d.join("b.shrm");
-    let o = shlight(&["shrm", "build", s(&m), "--brdf", "phong:s=4", "--lmax", "12", "--size", "24", "-o", s(&a)]);
+    let o = shlight(&["shrm", "build", s(&m), "--brdf", "phong:s=4", "--lmax", "12", "--grid", "24", "-o", s(&a)]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let o = shlight(&["shrm", "build", s(&m), "--brdf", "phong:s=4", "--lmax", "12", "--size", "24", "--reference", "-o", s(&b)]);
+    let o = shlight(&["shrm", "build", s(&m), "--brdf", "phong:s=4", "--lmax", "12", "--grid", "24", "--reference", "-o", s(&b)]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("brute-force angular prefiltering"));
     let args = ["--normal", "0,1,0", "--view", "0,1,0.2", "--normal", "0.5,0.5,0.7", "--view", "0,0,1"];
@@ -168,7 +168,7 @@ fn render_sphere_and_export() {
     let d = tmpdir("shrm-render");
     let m = pfm_map(&d);
     let a = d.join("g.shrm");
-    let o = shlight(&["shrm", "build", s(&m), "--brdf", "ggx:alpha=0.5", "--lmax", "8", "--view-lmax", "2", "--size", "16", "-o", s(&a)]);
+    let o = shlight(&["shrm", "build", s(&m), "--brdf", "ggx:alpha=0.5", "--lmax", "8", "--view-lmax", "2", "--grid", "16", "-o", s(&a)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let png = d.join("panel.png");
     let o = shlight(&["shrm", "render-sphere", s(&a), "--map", s(&m), "--what", "panel", "--size", "24", "--env-size", "16", "--stats", "-o", s(&png)]);
@@ -183,7 +183,7 @@ fn render_sphere_and_export() {
         f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n").unwrap();
     let mesh_png = d.join("mesh.png");
     let ph = d.join("p.shrm");
-    let o = shlight(&["shrm", "build", s(&m), "--brdf", "phong:s=4", "--lmax", "12", "--size", "24", "-o", s(&ph)]);
+    let o = shlight(&["shrm", "build", s(&m), "--brdf", "phong:s=4", "--lmax", "12", "--grid", "24", "-o", s(&ph)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let o = shlight(&["shrm", "render-sphere", s(&ph), "--mesh", s(&obj), "--map", s(&m), "--what", "diff", "--size", "16", "--env-size", "16", "--stats", "-o", s(&mesh_png)]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -242,7 +242,7 @@ fn bad_inputs_fail_cleanly_and_write_nothing() {
     assert!(!o.status.success() && stderr(&o).contains(".shrm"), "{}", stderr(&o));
     // A truncated .shrm.
     let good = d.join("good.shrm");
-    let o = shlight(&["shrm", "build", s(&c), "--brdf", "ggx:alpha=0.5", "--lmax", "4", "--view-lmax", "1", "--size", "6", "-o", s(&good)]);
+    let o = shlight(&["shrm", "build", s(&c), "--brdf", "ggx:alpha=0.5", "--lmax", "4", "--view-lmax", "1", "--grid", "6", "-o", s(&good)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let bytes = std::fs::read(&good).unwrap();
     let cut = d.join("cut.shrm");
@@ -278,7 +278,7 @@ fn tabulated_brdf_file_builds() {
     let c = coeffs_file(&d, "l.json", 1.0, 0.0);
     let out = d.join("t.shrm");
     let spec = format!("table:file={},frame=normal", t.display());
-    let o = shlight(&["shrm", "build", s(&c), "--brdf", &spec, "--lmax", "4", "--view-lmax", "2", "--size", "8", "-o", s(&out)]);
+    let o = shlight(&["shrm", "build", s(&c), "--brdf", &spec, "--lmax", "4", "--view-lmax", "2", "--grid", "8", "-o", s(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     // Uniform radiance 1 on a Lambertian surface: exit radiance 1 for any view above the horizon.
     let v = eval_values(&shlight(&["shrm", "eval", s(&out), "--normal", "0,1,0", "--view", "0.2,1,0.3"]));

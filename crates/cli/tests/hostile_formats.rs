@@ -91,9 +91,9 @@ fn coefficient_files() {
         cases.push((name, truncated(good.as_bytes(), *frac), "not valid JSON"));
     }
     let out = o.join("r.json");
-    each_clean_failure(&i, &o, &cases, |f| ["rotate", "--coeffs", f, "--axis-angle", "0,1,0,30", "-o", &s(&out)].map(String::from).to_vec());
+    each_clean_failure(&i, &o, &cases, |f| ["rotate", f, "--rotate", "axis-angle:0,1,0,30", "-o", &s(&out)].map(String::from).to_vec());
     let out = o.join("r.hdr");
-    each_clean_failure(&i, &o, &cases[..3], |f| ["reconstruct", f, "--layout", "latlong", "--size", "16x8", "-o", &s(&out)].map(String::from).to_vec());
+    each_clean_failure(&i, &o, &cases[..3], |f| ["reconstruct", f, "--to", "latlong", "--size", "16x8", "-o", &s(&out)].map(String::from).to_vec());
     let out = o.join("e.js");
     each_clean_failure(&i, &o, &cases[..3], |f| ["export", f, "--to", "threejs", "-o", &s(&out)].map(String::from).to_vec());
 }
@@ -105,7 +105,7 @@ fn coefficient_files_that_are_not_files() {
     let (i, o) = dirs("coeffs-special");
     let out = s(&o.join("r.json"));
     for p in [i.clone(), PathBuf::from("/dev/zero")] {
-        assert_clean_failure(&["rotate", "--coeffs", &s(&p), "--axis-angle", "0,1,0,30", "-o", &out], &p, "not a regular file", &o, &[]);
+        assert_clean_failure(&["rotate", &s(&p), "--rotate", "axis-angle:0,1,0,30", "-o", &out], &p, "not a regular file", &o, &[]);
     }
 }
 
@@ -186,7 +186,7 @@ fn prt_and_cpca_that_are_not_files() {
 fn shrm_file(dir: &Path) -> (PathBuf, Vec<u8>) {
     let (env, map) = (dir.join("env.hdr"), dir.join("m.shrm"));
     ok(&shlight(&["convert", &data("probes/grace_probe.hdr"), "--to", "latlong", "--size", "32", "-o", &s(&env)]));
-    ok(&shlight(&["shrm", "build", &s(&env), "--brdf", "phong:s=8", "--lmax", "4", "--view-lmax", "1", "--size", "8", "-o", &s(&map)]));
+    ok(&shlight(&["shrm", "build", &s(&env), "--brdf", "phong:s=8", "--lmax", "4", "--view-lmax", "1", "--grid", "8", "-o", &s(&map)]));
     (env, std::fs::read(&map).unwrap())
 }
 
@@ -241,10 +241,10 @@ fn shrm_files_and_brdf_tables() {
     let map = s(&o.join("t.shrm"));
     let env = s(&env);
     each_clean_failure(&i, &o, &tables, |f| {
-        ["shrm", "build", &env, "--brdf", &format!("table:file={f}"), "--lmax", "2", "--view-lmax", "1", "--size", "4", "-o", &map].map(String::from).to_vec()
+        ["shrm", "build", &env, "--brdf", &format!("table:file={f}"), "--lmax", "2", "--view-lmax", "1", "--grid", "4", "-o", &map].map(String::from).to_vec()
     });
     let good = put(&i, "good.txt", text.as_bytes());
-    ok(&shlight(&["shrm", "build", &env, "--brdf", &format!("table:file={}", s(&good)), "--lmax", "2", "--view-lmax", "1", "--size", "4", "-o", &s(&i.join("t.shrm"))]));
+    ok(&shlight(&["shrm", "build", &env, "--brdf", &format!("table:file={}", s(&good)), "--lmax", "2", "--view-lmax", "1", "--grid", "4", "-o", &s(&i.join("t.shrm"))]));
 }
 
 /// Not regular files, for `.shrm` and tables (read through `Shrm::read` and `Table::read`).
@@ -257,6 +257,6 @@ fn shrm_and_tables_that_are_not_files() {
         let keep: &[&str] = &[];
         assert_clean_failure(&["shrm", "eval", &s(&p), "--normal", "0,0,1", "--view", "0,0,1", "-o", &out], &p, "not a regular file", &o, keep);
         let spec = format!("table:file={}", s(&p));
-        assert_clean_failure(&["shrm", "build", &s(&env), "--brdf", &spec, "--lmax", "2", "--view-lmax", "1", "--size", "4", "-o", &s(&o.join("t.shrm"))], &p, "not a regular file", &o, keep);
+        assert_clean_failure(&["shrm", "build", &s(&env), "--brdf", &spec, "--lmax", "2", "--view-lmax", "1", "--grid", "4", "-o", &s(&o.join("t.shrm"))], &p, "not a regular file", &o, keep);
     }
 }

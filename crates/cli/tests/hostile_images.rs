@@ -157,10 +157,10 @@ fn output_sizes_over_the_cap() {
     let out = d.join("big.exr");
     let o = out.to_str().unwrap();
     for args in [
-        vec!["reconstruct", c, "--layout", "latlong", "--size", "100000x100000", "-o", o],
-        vec!["reconstruct", c, "--layout", "faces", "--size", "5000", "-o", o],
+        vec!["reconstruct", c, "--to", "latlong", "--size", "100000x100000", "-o", o],
+        vec!["reconstruct", c, "--to", "faces", "--size", "5000", "-o", o],
         vec!["convert", p, "--to", "latlong", "--size", "100000x100000", "-o", o],
-        vec!["irradiance", p, "--map", "latlong", "--size", "100000x100000", "-o", o],
+        vec!["irradiance", p, "--to", "latlong", "--size", "100000x100000", "-o", o],
     ] {
         let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
         let script = format!("ulimit -v 4194304; exec '{}' {}", env!("CARGO_BIN_EXE_shlight"), quoted.join(" "));

@@ -86,6 +86,35 @@ impl PerspectiveCamera {
         PerspectiveCamera::new(width, height, [c[0], c[1], c[2] + dist], c, [0.0, 1.0, 0.0], DEFAULT_FOV)
     }
 
+    /// A named view of a model ([`ViewPreset`]): from the preset's side, looking at the centre of
+    /// the bounding box with the preset's up vector, vertical field of view [`DEFAULT_FOV`], from
+    /// the nearest distance at which all eight corners of the box lie inside the image, plus 5%
+    /// of that distance (measured from the box's centre). `Front` is [`Self::framing`] itself.
+    pub fn view(bounds: &Bounds, width: usize, height: usize, preset: ViewPreset) -> Result<Self> {
+        if preset == ViewPreset::Front {
+            return Self::framing(bounds, width, height);
+        }
+        let c = [0, 1, 2].map(|k| 0.5 * (bounds.min[k] as f64 + bounds.max[k] as f64));
+        let (d, up) = preset.direction_and_up();
+        // The camera frame of an eye along d (as `basis`): right u = up × d, image up v = d × u.
+        let u = unit(cross(up, d));
+        let v = cross(d, u);
+        let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let tv = (0.5 * DEFAULT_FOV).to_radians().tan();
+        let th = tv * width.max(1) as f64 / height.max(1) as f64;
+        // A corner at q = p − c is at depth dist − q·d in front of the eye c + dist·d, and inside
+        // the image when |q·u| ≤ th (dist − q·d) and |q·v| ≤ tv (dist − q·d).
+        let mut need = 0.0f64;
+        for i in 0..8 {
+            let p = [0, 1, 2].map(|k| if i >> k & 1 == 0 { bounds.min[k] as f64 } else { bounds.max[k] as f64 });
+            let q = sub(p, c);
+            need = need.max(dot(q, d) + (dot(q, u).abs() / th).max(dot(q, v).abs() / tv));
+        }
+        let dist = 1.05 * need.max(1e-9 * (1.0 + c.iter().fold(0.0f64, |m, v| m.max(v.abs()))));
+        let eye = [0, 1, 2].map(|k| c[k] + dist * d[k]);
+        PerspectiveCamera::new(width, height, eye, c, up, DEFAULT_FOV)
+    }
+
     /// The orthonormal camera frame `(u, v, w)`: image right, image up, backward (from target to
     /// eye).
     pub fn basis(&self) -> ([f64; 3], [f64; 3], [f64; 3]) {
@@ -130,6 +159,80 @@ impl PerspectiveCamera {
     pub fn spec(&self) -> String {
         let f = |a: [f64; 3]| format!("{},{},{}", fmt_num(a[0]), fmt_num(a[1]), fmt_num(a[2]));
         format!("{},{},{},{}", f(self.eye), f(self.target), f(self.up), fmt_num(self.fov))
+    }
+}
+
+/// A named view around a model's bounding box (`shlight render --view`, `shlight.render(view=)`).
+/// World frame: right-handed, +y up, and a model's front faces +z (glTF's convention), so `Front`
+/// is the default framing. Each preset puts the eye on one side of the box, looking at its
+/// centre; `d` is the unit direction from the centre to the eye, `up` the camera's up vector,
+/// and the image's right is `up × d`:
+///
+/// | preset | d (centre → eye) | up | image right |
+/// |---|---|---|---|
+/// | front | +z | +y | +x |
+/// | back | −z | +y | −x |
+/// | left | −x | +y | +z |
+/// | right | +x | +y | −z |
+/// | top | +y | −z | +x |
+/// | bottom | −y | +z | +x |
+/// | three-quarter | (sin 45° cos 30°, sin 30°, cos 45° cos 30°): front-right, 30° above | +y | (cos 45°, 0, −sin 45°) |
+///
+/// Left and right are the viewer's, facing the model's front (as a CAD side view).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewPreset {
+    Front,
+    Back,
+    Left,
+    Right,
+    Top,
+    Bottom,
+    ThreeQuarter,
+}
+
+impl ViewPreset {
+    /// Every preset, in the order of the table above.
+    pub const ALL: [ViewPreset; 7] =
+        [ViewPreset::Front, ViewPreset::Back, ViewPreset::Left, ViewPreset::Right, ViewPreset::Top, ViewPreset::Bottom, ViewPreset::ThreeQuarter];
+
+    /// The name `--view` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            ViewPreset::Front => "front",
+            ViewPreset::Back => "back",
+            ViewPreset::Left => "left",
+            ViewPreset::Right => "right",
+            ViewPreset::Top => "top",
+            ViewPreset::Bottom => "bottom",
+            ViewPreset::ThreeQuarter => "three-quarter",
+        }
+    }
+
+    /// The unit direction from the box's centre to the eye, and the up vector (see the table).
+    pub fn direction_and_up(self) -> ([f64; 3], [f64; 3]) {
+        let y = [0.0, 1.0, 0.0];
+        match self {
+            ViewPreset::Front => ([0.0, 0.0, 1.0], y),
+            ViewPreset::Back => ([0.0, 0.0, -1.0], y),
+            ViewPreset::Left => ([-1.0, 0.0, 0.0], y),
+            ViewPreset::Right => ([1.0, 0.0, 0.0], y),
+            ViewPreset::Top => ([0.0, 1.0, 0.0], [0.0, 0.0, -1.0]),
+            ViewPreset::Bottom => ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]),
+            ViewPreset::ThreeQuarter => {
+                let (az, el) = (45f64.to_radians(), 30f64.to_radians());
+                ([az.sin() * el.cos(), el.sin(), az.cos() * el.cos()], y)
+            }
+        }
+    }
+}
+
+impl std::str::FromStr for ViewPreset {
+    type Err = RenderError;
+    fn from_str(s: &str) -> Result<Self> {
+        ViewPreset::ALL.into_iter().find(|p| p.name() == s).ok_or_else(|| {
+            let names: Vec<&str> = ViewPreset::ALL.iter().map(|p| p.name()).collect();
+            RenderError::new(format!("unknown view '{s}' (use {})", names.join(", ")))
+        })
     }
 }
 
@@ -219,6 +322,50 @@ mod tests {
         assert!(PerspectiveCamera::new(0, 10, [0.0; 3], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0], 30.0).is_err());
         let c = parse_camera("0,0,5,0,0,0,0,1,0,30", 10, 10).unwrap();
         assert_eq!(c.spec(), "0,0,5,0,0,0,0,1,0,30");
+    }
+
+    /// Each preset looks at the box's centre from its stated side: the eye direction, image
+    /// right and up against the closed forms of the table, the whole box in view and tight.
+    #[test]
+    fn view_presets_look_at_the_centre_from_their_side() {
+        let b = Bounds { min: [-1.0, 0.0, -2.0], max: [3.0, 2.0, 0.5] };
+        let (s45, c45, s30, c30) = (0.5f64.sqrt(), 0.5f64.sqrt(), 0.5, 0.75f64.sqrt());
+        // (preset, centre → eye, image right, image up) in closed form.
+        let want: [(ViewPreset, [f64; 3], [f64; 3], [f64; 3]); 7] = [
+            (ViewPreset::Front, [0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+            (ViewPreset::Back, [0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+            (ViewPreset::Left, [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+            (ViewPreset::Right, [1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+            (ViewPreset::Top, [0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]),
+            (ViewPreset::Bottom, [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+            // Image up of the three-quarter view: d × right = (−s30·s45, c30, −s30·c45).
+            (ViewPreset::ThreeQuarter, [s45 * c30, s30, c45 * c30], [c45, 0.0, -s45], [-s30 * s45, c30, -s30 * c45]),
+        ];
+        let close = |a: [f64; 3], b: [f64; 3]| (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12);
+        for (w, h) in [(100, 100), (200, 100), (100, 300)] {
+            for (preset, dir, right, up) in want {
+                assert_eq!(preset.name().parse::<ViewPreset>().unwrap(), preset);
+                let c = PerspectiveCamera::view(&b, w, h, preset).unwrap();
+                assert_eq!(c.target, [1.0, 1.0, -0.75], "{preset:?}");
+                let (u, v, wv) = c.basis();
+                assert!(close(wv, dir) && close(u, right) && close(v, up), "{preset:?}: {u:?} {v:?} {wv:?}");
+                // Every corner inside the image, and the nearest one that fits (with the 5%).
+                let t = (0.5 * c.fov).to_radians().tan();
+                let mut widest = 0.0f64;
+                for i in 0..8 {
+                    let p = [0, 1, 2].map(|k| if i >> k & 1 == 0 { b.min[k] as f64 } else { b.max[k] as f64 });
+                    let q = sub(p, c.eye);
+                    let depth = -(q[0] * wv[0] + q[1] * wv[1] + q[2] * wv[2]);
+                    let x = (q[0] * u[0] + q[1] * u[1] + q[2] * u[2]) / depth / (t * w as f64 / h as f64);
+                    let y = (q[0] * v[0] + q[1] * v[1] + q[2] * v[2]) / depth / t;
+                    assert!(x.abs() < 1.0 && y.abs() < 1.0, "{preset:?} {w}x{h}: corner {p:?} at ({x}, {y})");
+                    widest = widest.max(x.abs()).max(y.abs());
+                }
+                assert!(widest > 0.9, "{preset:?} {w}x{h}: not tight ({widest})");
+            }
+        }
+        assert_eq!(PerspectiveCamera::view(&b, 64, 48, ViewPreset::Front).unwrap(), PerspectiveCamera::framing(&b, 64, 48).unwrap());
+        assert!("side".parse::<ViewPreset>().unwrap_err().to_string().contains("three-quarter"));
     }
 
     /// The printed spec of a default framing, parsed back, is the same camera bit for bit.

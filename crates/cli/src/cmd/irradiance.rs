@@ -2,7 +2,7 @@
 //! from radiance coefficients, the brute-force reference, and the comparison of the two.
 use crate::{usage, bail_usage};
 use crate::cmd::reconstruct::{self, ImageOutput};
-use crate::common::{read_coeffs, write_output, write_result};
+use crate::common::{layout_names, read_coeffs, write_output, write_result, ToneMapArg};
 use anyhow::{anyhow, bail, Context, Result};
 use serde_json::json;
 use shlight_maps::brute_force::{diffuse_convolution, MapTexels, TexelSet, NORMAL_TILE};
@@ -25,11 +25,11 @@ use std::path::{Path, PathBuf};
 #[command(after_help = "Examples:\n  \
     shlight irradiance grace_probe.hdr -o grace_irr.json\n  \
     shlight irradiance env.json --lmax 4 -o irr4.json\n  \
-    shlight irradiance grace_probe.hdr --map latlong --size 256x128 -o grace_irr.hdr\n  \
-    shlight irradiance grace_probe.hdr --map latlong --size 256x128 --exposure -3 --tonemap aces -o grace_irr.png\n  \
+    shlight irradiance grace_probe.hdr --to latlong --size 256x128 -o grace_irr.hdr\n  \
+    shlight irradiance grace_probe.hdr --to latlong --size 256x128 --exposure -3 --tone-map aces -o grace_irr.png\n  \
     shlight irradiance grace_probe.hdr --reference --size 128x64 -o grace_ref.exr\n  \
     shlight irradiance grace_probe.hdr --compare\n\n\
-Errors (--compare): of the luminance (Rec. 709) at each normal of the grid (--map/--size, default\n\
+Errors (--compare): of the luminance (Rec. 709) at each normal of the grid (--to/--size, default\n\
 latlong 128x64), relative |E_sh − E_ref| / E_ref and as a fraction of the peak, |E_sh − E_ref| / max E_ref\n\
 (R&H's normalization); means are weighted by each normal's solid angle.")]
 pub struct Args {
@@ -37,7 +37,7 @@ pub struct Args {
     input: PathBuf,
     /// Layout of the input map (default: from its aspect ratio; 1:1 is angular). Six faces: give
     /// INPUT as a pattern with {face} (px, nx, py, ny, pz, nz).
-    #[arg(long)]
+    #[arg(long, value_parser = layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// Set NaN/Inf and negative texels to zero instead of failing.
     #[arg(long)]
@@ -46,8 +46,8 @@ pub struct Args {
     #[arg(long, default_value_t = 2)]
     lmax: usize,
     /// Write an irradiance environment map in this layout instead of coefficients (needs -o IMAGE).
-    #[arg(long, value_name = "LAYOUT")]
-    map: Option<String>,
+    #[arg(long, value_name = "LAYOUT", value_parser = layout_names(), ignore_case = true, alias = "map")]
+    to: Option<String>,
     /// Size of the written map or of the grid of normals: WxH, or N (see `shlight project --help`).
     #[arg(long)]
     size: Option<String>,
@@ -108,14 +108,14 @@ fn input_radiance(a: &Args, lmax: usize, map: Option<&EnvMap>) -> Result<(ShCoef
 
 /// The layout and size of an output map or grid of normals (default latlong 128x64).
 fn grid(a: &Args) -> Result<(Layout, usize, usize)> {
-    let layout: Layout = match &a.map {
-        Some(l) => l.parse().map_err(|e| usage!("--map: {e}"))?,
+    let layout: Layout = match &a.to {
+        Some(l) => l.parse().map_err(|e| usage!("--to: {e}"))?,
         None => Layout::LatLong,
     };
     let (w, h) = match &a.size {
         Some(s) => layout.parse_size(s).map_err(|e| usage!("--size: {e}"))?,
-        None if a.map.is_none() => (128, 64),
-        None => bail_usage!("--map {} needs --size WxH (or N)", layout),
+        None if a.to.is_none() => (128, 64),
+        None => bail_usage!("--to {} needs --size WxH (or N)", layout),
     };
     Ok((layout, w, h))
 }
@@ -128,7 +128,7 @@ fn write_map(map: &EnvMap, path: &Path, image: &ImageOutput, what: &str) -> Resu
     let (w, h) = map.size();
     eprintln!("wrote {}: {what}, {} {w}x{h}", path.display(), map.layout());
     let is_png = path.extension().and_then(|e| e.to_str()).is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    if is_png && image.tonemap.eq_ignore_ascii_case("clamp") {
+    if is_png && image.tone_map == ToneMapArg::Clamp {
         let gain = image.exposure.exp2();
         let (mut clipped, mut total, mut peak) = (0usize, 0usize, 0.0f32);
         for img in map.images() {
@@ -141,7 +141,7 @@ fn write_map(map: &EnvMap, path: &Path, image: &ImageOutput, what: &str) -> Resu
         }
         if total > 0 && clipped * 10 > total && peak > 0.0 {
             eprintln!(
-                "shlight: note: {}: {:.0}% of the texels are above 1 at --exposure {} and clip to white; --exposure {:.2} maps the brightest to 1, or use --tonemap reinhard|aces",
+                "shlight: note: {}: {:.0}% of the texels are above 1 at --exposure {} and clip to white; --exposure {:.2} maps the brightest to 1, or use --tone-map reinhard|aces",
                 path.display(),
                 100.0 * clipped as f64 / total as f64,
                 image.exposure,
@@ -181,13 +181,13 @@ pub fn run(a: Args) -> Result<()> {
         bail_usage!("--reference needs --size WxH (the grid of normals of the output map)");
     }
     // Validate the output and the grid before the expensive work.
-    if a.reference || a.map.is_some() {
+    if a.reference || a.to.is_some() {
         image_output(&a)?;
         a.image.options()?;
-    } else if a.image.exposure != 0.0 || !a.image.tonemap.eq_ignore_ascii_case("clamp") || a.image.half {
-        bail_usage!("--exposure, --tonemap and --half apply to the image outputs only (--map LAYOUT or --reference, with -o IMAGE)");
+    } else if a.image.exposure != 0.0 || a.image.tone_map != ToneMapArg::Clamp || a.image.half {
+        bail_usage!("--exposure, --tone-map and --half apply to the image outputs only (--to LAYOUT or --reference, with -o IMAGE)");
     }
-    if a.reference || a.map.is_some() || a.compare {
+    if a.reference || a.to.is_some() || a.compare {
         grid(&a)?;
     }
     let map = if is_json { None } else { Some(load_map(&a.input, a.layout.as_deref(), a.sanitize)?) };
@@ -199,16 +199,16 @@ pub fn run(a: Args) -> Result<()> {
         let (layout, w, h) = grid(&a)?;
         let map = map.as_ref().expect("checked");
         let set = pack_texels(&a.input, map)?;
-        let mut out = EnvMap::blank(layout, w, h).map_err(|e| usage!("--map/--size: {e}"))?;
+        let mut out = EnvMap::blank(layout, w, h).map_err(|e| usage!("--to/--size: {e}"))?;
         let normals = MapTexels::of(&out);
         normals.fill(&mut out, &brute_force_irradiance(&set, &normals.dirs)).map_err(|e| anyhow!("{e}"))?;
         return write_map(&out, image_output(&a)?, &a.image, "brute-force irradiance");
     }
     let (radiance, source) = input_radiance(&a, a.lmax, map.as_ref())?;
     let irr = irradiance_coeffs(&radiance, a.lmax)?;
-    if a.map.is_some() {
+    if a.to.is_some() {
         let (layout, w, h) = grid(&a)?;
-        let mut out = EnvMap::blank(layout, w, h).map_err(|e| usage!("--map/--size: {e}"))?;
+        let mut out = EnvMap::blank(layout, w, h).map_err(|e| usage!("--to/--size: {e}"))?;
         let texels = MapTexels::of(&out);
         let mut e = vec![0.0; texels.len() * irr.channels()];
         if irr.channels() != 3 {
@@ -273,7 +273,7 @@ fn compare(a: &Args, map: &EnvMap) -> Result<()> {
     let top = *lmaxes.iter().max().ok_or_else(|| usage!("--compare-lmax is empty"))?;
     let (layout, w, h) = grid(a)?;
     let set = pack_texels(&a.input, map)?;
-    let normals = MapTexels::of(&EnvMap::blank(layout, w, h).map_err(|e| usage!("--map/--size: {e}"))?);
+    let normals = MapTexels::of(&EnvMap::blank(layout, w, h).map_err(|e| usage!("--to/--size: {e}"))?);
     let t0 = std::time::Instant::now();
     let reference = brute_force_irradiance(&set, &normals.dirs);
     let t_ref = t0.elapsed().as_secs_f64();

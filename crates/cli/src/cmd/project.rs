@@ -22,8 +22,8 @@ pub struct MapInput {
     /// The environment map: .hdr, .exr, .pfm, .png or .jpg (a path with `{face}` is six faces).
     pub input: Option<PathBuf>,
     /// Layout of the input (default: from the aspect ratio: 1:1 angular, 3:4 vcross, 4:3 hcross,
-    /// 2:1 latlong; a mirror ball must be named): angular, mirrorball, vcross, hcross, faces, latlong.
-    #[arg(long, value_parser = parse_layout)]
+    /// 2:1 latlong; a mirror ball must be named).
+    #[arg(long, value_parser = crate::common::layout_parser(), ignore_case = true)]
     pub layout: Option<Layout>,
     /// Six cube faces in OpenGL order: px.hdr,nx.hdr,py.hdr,ny.hdr,pz.hdr,nz.hdr, or a pattern
     /// with {face} standing for px nx py ny pz nz (e.g. env_{face}.exr).

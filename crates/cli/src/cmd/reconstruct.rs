@@ -1,8 +1,8 @@
 //! `shlight reconstruct`: render SH coefficients into an environment map, optionally comparing
 //! the result with a source map. Also the image-output options `convert` shares.
 use crate::{usage, bail_usage};
-use crate::cmd::project::{apply_window, parse_layout};
-use crate::common::{Outputs, read_coeffs, write_output};
+use crate::cmd::project::apply_window;
+use crate::common::{layout_parser, Outputs, read_coeffs, write_output, ToneMapArg};
 use anyhow::{anyhow, Result};
 use serde_json::json;
 use shlight_maps::io::{output_format, ExrPrecision, ToneMap, WriteOptions};
@@ -17,9 +17,9 @@ pub struct ImageOutput {
     /// PNG only: exposure in stops (the image is multiplied by 2^STOPS before tone mapping).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub exposure: f32,
-    /// PNG only: tone map before the sRGB encoding: clamp, reinhard, aces.
-    #[arg(long, default_value = "clamp")]
-    pub tonemap: String,
+    /// PNG only: tone map before the sRGB encoding.
+    #[arg(long, value_enum, default_value = "clamp", alias = "tonemap")]
+    pub tone_map: ToneMapArg,
     /// EXR only: write half floats instead of 32-bit floats.
     #[arg(long)]
     pub half: bool,
@@ -27,7 +27,7 @@ pub struct ImageOutput {
 
 impl ImageOutput {
     pub fn options(&self) -> Result<WriteOptions> {
-        let tone_map: ToneMap = self.tonemap.parse().map_err(|e| usage!("--tonemap: {e}"))?;
+        let tone_map: ToneMap = self.tone_map.into();
         if !self.exposure.is_finite() {
             bail_usage!("--exposure must be finite");
         }
@@ -67,15 +67,15 @@ pub fn write_map(map: &EnvMap, path: &Path, opts: &ImageOutput) -> Result<()> {
 /// measured on the output grid and on the source's texels. Without it, a negative fraction above
 /// zero is reported on stderr.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  shlight reconstruct grace.json --layout latlong --size 512x256 -o grace_sh.exr\n  \
-shlight reconstruct grace.json --layout angular --size 512 --window dering -o grace_sh.png --exposure -3 \\\n      --compare data/probes/grace_probe.hdr\n  \
-shlight reconstruct sky.json --layout faces --size 64 -o sky_sh_{face}.hdr")]
+#[command(after_help = "Examples:\n  shlight reconstruct grace.json --to latlong --size 512x256 -o grace_sh.exr\n  \
+shlight reconstruct grace.json --to angular --size 512 --window dering -o grace_sh.png --exposure -3 \\\n      --compare data/probes/grace_probe.hdr\n  \
+shlight reconstruct sky.json --to faces --size 64 -o sky_sh_{face}.hdr")]
 pub struct Args {
     /// The coefficient file (1 or 3 channels).
     pub coeffs: PathBuf,
-    /// Output layout: angular, mirrorball, vcross, hcross, faces, latlong.
-    #[arg(long, value_parser = parse_layout)]
-    pub layout: Layout,
+    /// Output layout.
+    #[arg(long, value_parser = layout_parser(), ignore_case = true, alias = "layout")]
+    pub to: Layout,
     /// Output size: WxH, or N (the face size for cube layouts, the height of a 2N×N lat-long,
     /// the diameter of a disc map).
     #[arg(long)]
@@ -87,22 +87,22 @@ pub struct Args {
     #[arg(long, value_name = "SRC")]
     pub compare: Option<PathBuf>,
     /// Layout of the --compare map (default: from its aspect ratio).
-    #[arg(long, value_parser = parse_layout)]
+    #[arg(long, value_parser = layout_parser(), ignore_case = true)]
     pub compare_layout: Option<Layout>,
     /// Sanitize the --compare map (see `shlight project --help`).
     #[arg(long)]
     pub sanitize: bool,
     #[command(flatten)]
     pub image: ImageOutput,
-    /// Output image: .hdr, .exr, .pfm or .png (a pattern with {face} for --layout faces).
+    /// Output image: .hdr, .exr, .pfm or .png (a pattern with {face} for --to faces).
     /// Radiance .hdr cannot hold negative values: they are written as 0.
     #[arg(short, long)]
     pub output: PathBuf,
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let (w, h) = a.layout.parse_size(&a.size).map_err(|e| usage!("--size: {e}"))?;
-    a.image.check_paths(&a.output, a.layout)?;
+    let (w, h) = a.to.parse_size(&a.size).map_err(|e| usage!("--size: {e}"))?;
+    a.image.check_paths(&a.output, a.to)?;
     let file = read_coeffs(&a.coeffs)?;
     let (coeffs, window) = apply_window(file.coeffs, a.window.as_deref())?;
     let source = match &a.compare {
@@ -112,7 +112,7 @@ pub fn run(a: Args) -> Result<()> {
         }
         None => None,
     };
-    let out = render(&coeffs, a.layout, w, h).map_err(|e| anyhow!("{}: {e}", a.coeffs.display()))?;
+    let out = render(&coeffs, a.to, w, h).map_err(|e| anyhow!("{}: {e}", a.coeffs.display()))?;
     let neg = negative_fraction(&coeffs, &out).map_err(|e| anyhow!("{e}"))?;
     write_map(&out, &a.output, &a.image)?;
     eprintln!("wrote {}: the reconstruction at lmax {}, {} {w}x{h}", a.output.display(), coeffs.lmax(), out.layout());

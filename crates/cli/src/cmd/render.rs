@@ -3,7 +3,7 @@
 //! itself is `shlight_render::job` (which `shlight.render` runs too).
 use crate::{usage, bail_usage};
 use crate::cmd::irradiance::load_map;
-use crate::common::{parse_float_list, parse_rotation_spec, read_coeffs, Outputs};
+use crate::common::{layout_names, parse_float_list, parse_rotation_spec, read_coeffs, Outputs, ToneMapArg};
 use anyhow::{anyhow, bail, Result};
 use clap::ValueEnum;
 use shlight_geometry::{Backend, LoadOptions, Mesh};
@@ -15,7 +15,7 @@ use shlight_render::error::RenderError;
 use shlight_render::job::{self, check_transfer_mesh, light_from_coeffs, render_job, scene_albedo, AlbedoError, Hooks, RenderInputs, RenderRequest, PATH_TRACING, STEP};
 use shlight_render::mesh::{Scene, VertexAlbedo};
 use shlight_render::pathtrace::Sampling;
-use shlight_render::perspective::parse_camera;
+use shlight_render::perspective::{parse_camera, PerspectiveCamera, ViewPreset};
 use shlight_render::spelling::Spelling;
 use shlight_sh::rotation::Mat3;
 use shlight_transfer::format::FLAG_WELDED;
@@ -97,6 +97,39 @@ impl From<BackFacesKind> for shlight_transfer::format::BackFaces {
     }
 }
 
+/// `--view`: a named view around the bounding box ([`ViewPreset`] has each one's direction and up).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ViewArg {
+    /// From +z (the default framing).
+    Front,
+    /// From −z.
+    Back,
+    /// From −x.
+    Left,
+    /// From +x.
+    Right,
+    /// From +y, image up −z.
+    Top,
+    /// From −y, image up +z.
+    Bottom,
+    /// From the front right, 45° around and 30° up.
+    ThreeQuarter,
+}
+
+impl From<ViewArg> for ViewPreset {
+    fn from(v: ViewArg) -> ViewPreset {
+        match v {
+            ViewArg::Front => ViewPreset::Front,
+            ViewArg::Back => ViewPreset::Back,
+            ViewArg::Left => ViewPreset::Left,
+            ViewArg::Right => ViewPreset::Right,
+            ViewArg::Top => ViewPreset::Top,
+            ViewArg::Bottom => ViewPreset::Bottom,
+            ViewArg::ThreeQuarter => ViewPreset::ThreeQuarter,
+        }
+    }
+}
+
 /// Whether the path tracer traces its gathering rays.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum VisibilityKind {
@@ -137,7 +170,8 @@ impl From<BackgroundKind> for job::Background {
 /// glossy lmax 6; 256 stratified rays per vertex; 2 bounces) and what was baked is printed.
 ///
 /// Camera (default): from +z looking toward −z at the centre of the mesh's bounding box, +y up,
-/// 30° vertical field of view, at the nearest distance where the whole box is in view (+5%).
+/// 30° vertical field of view, at the nearest distance where the whole box is in view (+5%);
+/// --view picks another side (a mesh modelled facing −z, like the Armadillo, needs --view back).
 /// Back faces (--backfaces, default two-sided; with --prt the transfer's policy): two-sided shades
 /// a triangle met from behind as its front with the normals flipped, in every mode (PRT from the
 /// bake's back-side transfer, the path tracer at every bounce); black draws such pixels black and
@@ -158,7 +192,11 @@ impl From<BackgroundKind> for job::Background {
     shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode interreflected --backfaces black -o black_backs.png\n  \
     shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode reference --visibility off -o unshadowed_truth.exr\n\n\
 --camera eye_x,eye_y,eye_z,target_x,target_y,target_z,up_x,up_y,up_z,fov (vertical, degrees).\n\
---rotate-light: axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C | quaternion:w,x,y,z | matrix:m00,…,m22\n  \
+--view: the eye on one side of the bounding box, looking at its centre, 30° vertical field of view,\n  \
+at the nearest distance that shows the whole box (+5%); +y up, a model's front facing +z (glTF):\n  \
+front from +z, back from −z, left from −x, right from +x (up +y); top from +y (up −z); bottom from\n  \
+−y (up +z); three-quarter from the front right, 45° around and 30° up (up +y).\n\
+--rotate: axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C | quaternion:w,x,y,z | matrix:m00,…,m22\n  \
 (the environment turned by R: a light at d moves to R d).\n\
 --coverage FILE writes the mask of pixels the mesh covers (white), for `shlight compare --mask`.")]
 pub struct Args {
@@ -168,7 +206,7 @@ pub struct Args {
     #[arg(long)]
     light: PathBuf,
     /// Layout of the light map (default: from its aspect ratio).
-    #[arg(long)]
+    #[arg(long, value_parser = layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// Set NaN/Inf and negative texels of the map to zero instead of failing.
     #[arg(long)]
@@ -183,23 +221,27 @@ pub struct Args {
     /// Write the transfer baked on the fly to this .prt file.
     #[arg(long, conflicts_with = "prt")]
     save_prt: Option<PathBuf>,
-    /// Camera: eye,target,up,fov (ten numbers; see below). Default: framing from +z.
+    /// Camera: eye,target,up,fov (ten numbers; see below). Default: --view front.
     #[arg(long, allow_hyphen_values = true)]
     camera: Option<String>,
+    /// A named view around the mesh's bounding box (see below; the equivalent --camera is
+    /// printed). Default: front (from +z).
+    #[arg(long, value_enum, conflicts_with = "camera")]
+    view: Option<ViewArg>,
     /// Image size WxH, or N for N×N.
     #[arg(long, default_value = "512")]
     size: String,
     /// Rotate the light (see below).
-    #[arg(long, allow_hyphen_values = true)]
-    rotate_light: Option<String>,
+    #[arg(long, allow_hyphen_values = true, alias = "rotate-light")]
+    rotate: Option<String>,
     #[arg(long, value_enum, default_value = "env")]
     background: BackgroundKind,
     /// PNG exposure in stops (default: automatic from the light's mean radiance).
     #[arg(long, allow_hyphen_values = true)]
     exposure: Option<f32>,
-    /// PNG tone map: clamp, reinhard or aces.
-    #[arg(long, default_value = "clamp")]
-    tone_map: String,
+    /// PNG tone map.
+    #[arg(long, value_enum, default_value = "clamp", alias = "tonemap")]
+    tone_map: ToneMapArg,
     /// SH degree: of the irradiance (default 2), of the baked transfer (default 4; glossy 6).
     #[arg(long)]
     lmax: Option<usize>,
@@ -394,11 +436,11 @@ pub fn run(a: Args) -> Result<()> {
     }
     let (w, h) = parse_size(&a.size)?;
     let camera = a.camera.as_deref().map(|s| parse_camera(s, w, h)).transpose().map_err(|e| usage!("{e}"))?;
-    let tone: ToneMap = a.tone_map.parse().map_err(|e| usage!("--tone-map: {e}"))?;
+    let tone: ToneMap = a.tone_map.into();
     if a.exposure.is_some_and(|e| !e.is_finite()) {
         bail_usage!("--exposure must be a finite number of stops");
     }
-    let rotation = a.rotate_light.as_deref().map(parse_rotation_spec).transpose().map_err(|e| usage!("--rotate-light: {e}"))?;
+    let rotation = a.rotate.as_deref().map(parse_rotation_spec).transpose().map_err(|e| usage!("--rotate: {e}"))?;
     // The transfer is read first when --mode is left out: its mode is the default.
     let (mode, prt_file) = match (a.mode, &a.prt) {
         (Some(m), _) => (m.into(), None),
@@ -415,7 +457,7 @@ pub fn run(a: Args) -> Result<()> {
             "--mode is required (one of irradiance, unshadowed, shadowed, interreflected, glossy, reference, shrm), unless --prt gives a transfer, whose mode is then the default"
         ),
     };
-    let req = RenderRequest {
+    let mut req = RenderRequest {
         mode,
         width: w,
         height: h,
@@ -473,6 +515,12 @@ pub fn run(a: Args) -> Result<()> {
     let env = load_light(&a.light, a.layout.as_deref(), a.sanitize, rotation.as_ref())?;
     let albedo = albedo_of(a.albedo.as_deref(), &mesh)?;
     let scene = Scene::new(mesh, backend).map_err(|e| anyhow!("{}: {e}", a.mesh.display()))?;
+    if let Some(v) = a.view {
+        let preset = ViewPreset::from(v);
+        let cam = PerspectiveCamera::view(&scene.mesh.bounds(), w, h, preset).map_err(|e| anyhow!("{}: {e}", a.mesh.display()))?;
+        say(&format!("camera: --view {}: --camera {}", preset.name(), cam.spec()));
+        req.camera = Some(cam);
+    }
     say(&format!(
         "loaded {} ({} vertices, {} triangles) and {} in {:.2} s; ray tracer: {}",
         a.mesh.display(),

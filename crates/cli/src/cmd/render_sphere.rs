@@ -1,7 +1,7 @@
 //! `shlight render-sphere`: the comparison figures of R&H 2001 on a sphere.
 use crate::{usage, bail_usage};
 use crate::cmd::irradiance::{load_map, pack_texels};
-use crate::common::{Outputs, read_coeffs, write_output};
+use crate::common::{layout_names, Outputs, read_coeffs, write_output, ToneMapArg};
 use anyhow::{anyhow, bail, Result};
 use shlight_maps::io::{encode_image, output_format, ToneMap, WriteOptions};
 use shlight_maps::{project, EnvMap, Image, ProjectOptions};
@@ -33,13 +33,13 @@ pub struct Args {
     /// Environment map or radiance coefficient file (.json; no brute force or mirror-map then).
     input: PathBuf,
     /// Layout of the input map (default: from its aspect ratio).
-    #[arg(long)]
+    #[arg(long, value_parser = layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// Set NaN/Inf and negative texels to zero instead of failing.
     #[arg(long)]
     sanitize: bool,
     /// What to draw: diffuse-reference, diffuse-sh, diff, mirror (SH reconstruction) or mirror-map.
-    #[arg(long, required_unless_present = "all")]
+    #[arg(long, required_unless_present = "all", value_parser = ["diffuse-reference", "diffuse-sh", "diff", "mirror", "mirror-map"])]
     what: Option<String>,
     /// Degree of the SH used by diffuse-sh, diff and mirror.
     #[arg(long, default_value_t = 2)]
@@ -53,20 +53,20 @@ pub struct Args {
     /// Albedo of the diffuse sphere.
     #[arg(long, default_value_t = 1.0)]
     albedo: f64,
-    /// Gain of the difference image.
-    #[arg(long, default_value_t = 10.0)]
+    /// Gain of the difference image (|SH − reference| × GAIN), as `shlight shrm render-sphere`.
+    #[arg(long, default_value_t = crate::common::DIFF_GAIN)]
     gain: f32,
     /// PNG exposure in stops (default: automatic from the mean radiance).
     #[arg(long, allow_hyphen_values = true)]
     exposure: Option<f32>,
-    /// PNG tone map: clamp, reinhard or aces.
-    #[arg(long, default_value = "clamp")]
-    tone_map: String,
+    /// PNG tone map.
+    #[arg(long, value_enum, default_value = "clamp", alias = "tonemap")]
+    tone_map: ToneMapArg,
     /// Write the whole set of figures into this folder instead of one image.
     #[arg(long, value_name = "DIR", conflicts_with_all = ["what", "output"])]
     all: Option<PathBuf>,
     /// Extension of the files --all writes.
-    #[arg(long, default_value = "png")]
+    #[arg(long, default_value = "png", value_parser = ["png", "hdr", "exr", "pfm"])]
     all_format: String,
     /// Output image (.png, .hdr, .exr, .pfm).
     #[arg(short, long)]
@@ -143,7 +143,7 @@ impl Scene<'_> {
 
 fn encode(a: &Args, img: &Image, path: &Path, exposure: f32) -> Result<Vec<u8>> {
     let fmt = output_format(path).map_err(|e| anyhow!("{e}"))?;
-    let tone: ToneMap = a.tone_map.parse().map_err(|e| usage!("--tone-map: {e}"))?;
+    let tone: ToneMap = a.tone_map.into();
     let opts = WriteOptions { exposure: a.exposure.unwrap_or(exposure), tone_map: tone, ..WriteOptions::default() };
     encode_image(img, fmt, &opts).map_err(|e| anyhow!("{}: {e}", path.display()))
 }
@@ -159,7 +159,6 @@ pub fn run(a: Args) -> Result<()> {
     if !(a.albedo.is_finite() && a.albedo >= 0.0) {
         bail_usage!("--albedo {} must be a finite number >= 0", a.albedo);
     }
-    let _: ToneMap = a.tone_map.parse().map_err(|e| usage!("--tone-map: {e}"))?;
     if let Some(w) = &a.window {
         let _: WindowSpec = w.parse().map_err(|e| usage!("--window: {e}"))?;
     }

@@ -2,7 +2,7 @@
 //! evaluate, render spheres against brute force, export per-coefficient images. A build is
 //! `shlight_render::shrm_build` (which `shlight.shrm_build` runs too).
 use crate::{usage, bail_usage};
-use crate::common::{Outputs, parse_floats, parse_rotation_spec, read_coeffs, write_output};
+use crate::common::{layout_parser, Outputs, parse_floats, parse_rotation_spec, read_coeffs, write_output, ToneMapArg};
 use anyhow::{anyhow, bail, Result};
 use serde_json::json;
 use shlight_glossy::reference::{brute_force_many, Environment};
@@ -51,13 +51,13 @@ enum Sub {
 #[derive(clap::Args)]
 #[command(after_help = "Examples:\n  \
     shlight shrm build grace_probe.hdr --brdf phong:s=32 -o grace_phong32.shrm\n  \
-    shlight shrm build env.json --brdf ggx:alpha=0.3,f0=0.04 --lmax 16 --view-lmax 3 --size 64 -o ggx.shrm\n  \
-    shlight shrm build grace_probe.hdr --brdf phong:s=8 --size 16 --reference --reference-env 64 -o ref.shrm")]
+    shlight shrm build env.json --brdf ggx:alpha=0.3,f0=0.04 --lmax 16 --view-lmax 3 --grid 64 -o ggx.shrm\n  \
+    shlight shrm build grace_probe.hdr --brdf phong:s=8 --grid 16 --reference --reference-env 64 -o ref.shrm")]
 struct BuildArgs {
     /// Environment map (.hdr, .exr, .pfm, .png, …) or radiance coefficient file (.json).
     input: PathBuf,
     /// Layout of the input map (default: from its aspect ratio).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::common::layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// The BRDF (see above).
     #[arg(long)]
@@ -70,8 +70,8 @@ struct BuildArgs {
     view_lmax: Option<usize>,
     /// Grid steps N over [0, π]: the map has N+1 rows in α and 2N columns in β (default: chosen
     /// for --epsilon).
-    #[arg(long)]
-    size: Option<usize>,
+    #[arg(long, value_name = "N", alias = "size")]
+    grid: Option<usize>,
     /// Rotate the lighting first (the environment turned by R: a light at d moves to R d):
     /// axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C | quaternion:w,x,y,z | matrix:m00,…,m22.
     #[arg(long, allow_hyphen_values = true)]
@@ -123,7 +123,7 @@ struct EvalArgs {
     /// `render-sphere` without --env-size).
     #[arg(long)]
     brute_force: Option<PathBuf>,
-    #[arg(long)]
+    #[arg(long, value_parser = crate::common::layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// Output file (default: stdout).
     #[arg(short, long)]
@@ -151,7 +151,7 @@ struct SphereArgs {
     map: Option<PathBuf>,
     /// Layout of --map: angular, mirrorball, vcross, hcross, faces, latlong (default: from its
     /// aspect ratio).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::common::layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// What to draw: shrm, reference (brute force, needs --map), diff (|shrm − reference| ×
     /// --gain) or panel (the three side by side).
@@ -167,15 +167,15 @@ struct SphereArgs {
     /// map as given, every texel).
     #[arg(long, value_name = "N")]
     env_size: Option<usize>,
-    /// Gain of the difference image.
-    #[arg(long, default_value_t = 4.0)]
+    /// Gain of the difference image (|shrm − reference| × GAIN), as `shlight render-sphere`.
+    #[arg(long, default_value_t = crate::common::DIFF_GAIN)]
     gain: f32,
     /// PNG exposure in stops (default: the map's mean radiance maps to 0.4).
     #[arg(long, allow_hyphen_values = true)]
     exposure: Option<f32>,
-    /// PNG tone map: clamp, reinhard or aces.
-    #[arg(long, default_value = "clamp")]
-    tone_map: String,
+    /// PNG tone map.
+    #[arg(long, value_enum, default_value = "clamp", alias = "tonemap")]
+    tone_map: ToneMapArg,
     /// Print the relative RMS and max difference against the reference as JSON on stdout.
     #[arg(long)]
     stats: bool,
@@ -190,16 +190,17 @@ struct SphereArgs {
 #[derive(clap::Args)]
 #[command(after_help = "Examples:\n  \
     shlight shrm export-cubemaps ggx.shrm -o 'ggx_{coef}_{face}.exr'\n  \
-    shlight shrm export-cubemaps ggx.shrm --layout vcross --size 64 -o 'ggx_{coef}.pfm'\n\n\
+    shlight shrm export-cubemaps ggx.shrm --to vcross --size 64 -o 'ggx_{coef}.pfm'\n\n\
 {coef} becomes pPqQ (e.g. p2q-1, index p(p+1)+q); {face} (faces layout) px nx py ny pz nz.")]
 struct ExportArgs {
     shrm: PathBuf,
-    /// Output layout: faces (default), vcross, hcross, latlong, angular, mirrorball.
-    #[arg(long, default_value = "faces")]
-    layout: String,
-    /// Face size N (cube layouts) or height (lat-long, width 2N) or side (angular).
-    #[arg(long, default_value_t = 64)]
-    size: usize,
+    /// Output layout.
+    #[arg(long, default_value = "faces", value_parser = layout_parser(), ignore_case = true, alias = "layout")]
+    to: Layout,
+    /// Size of each image written: WxH, or N (the face size for cube layouts, the height of a
+    /// 2N×N lat-long, the diameter of a disc map; N at most 4096).
+    #[arg(long, default_value = "64")]
+    size: String,
     /// Output pattern with {coef} (and {face} for faces).
     #[arg(short, long)]
     output: String,
@@ -234,11 +235,15 @@ fn run_build(a: BuildArgs) -> Result<()> {
         bail!("{}: the output must be a .shrm file", a.output.display());
     }
     let rotation = a.rotate.as_deref().map(parse_rotation_spec).transpose().map_err(|e| usage!("--rotate: {e}"))?;
+    // The library's own check names the option `size` (its Python name); here it is --grid.
+    if let Some(n) = a.grid.filter(|n| !(2..=4096).contains(n)) {
+        bail_usage!("--grid {n} is out of range (2..=4096 grid steps)");
+    }
     let opts = ShrmBuildOptions {
         brdf,
         lmax: a.lmax,
         view_lmax: a.view_lmax,
-        size: a.size,
+        size: a.grid,
         rotation,
         epsilon: a.epsilon,
         max_mib: a.max_mib,
@@ -371,7 +376,7 @@ fn run_sphere(a: SphereArgs) -> Result<()> {
             bail_usage!("--env-size {n} must be between 4 and 2048");
         }
     }
-    let tone: ToneMap = a.tone_map.parse().map_err(|e| usage!("--tone-map: {e}"))?;
+    let tone: ToneMap = a.tone_map.into();
     let fmt = output_format(&a.output).map_err(|e| anyhow!("{e}"))?;
     let needs_ref = match a.what.as_str() {
         "shrm" => false,
@@ -444,22 +449,17 @@ fn run_sphere(a: SphereArgs) -> Result<()> {
 }
 
 fn run_export(a: ExportArgs) -> Result<()> {
-    let layout: Layout = a.layout.parse().map_err(|e| usage!("--layout: {e}"))?;
+    let layout = a.to;
     if !a.output.contains("{coef}") {
         bail!("-o '{}': the pattern needs {{coef}} (one file, or six faces, per coefficient)", a.output);
     }
     if layout == Layout::Faces && !a.output.contains("{face}") {
         bail!("-o '{}': the faces layout needs {{face}} in the pattern", a.output);
     }
-    if !(1..=4096).contains(&a.size) {
+    if a.size.trim().parse::<usize>().is_ok_and(|n| n > 4096) {
         bail_usage!("--size {} must be between 1 and 4096", a.size);
     }
-    let (w, h) = match layout {
-        Layout::LatLong => (2 * a.size, a.size),
-        Layout::VCross => (3 * a.size, 4 * a.size),
-        Layout::HCross => (4 * a.size, 3 * a.size),
-        _ => (a.size, a.size),
-    };
+    let (w, h) = layout.parse_size(&a.size).map_err(|e| usage!("--size: {e}"))?;
     let shrm = read_shrm(&a.shrm)?;
     // Render everything first; write only when all succeeded.
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();

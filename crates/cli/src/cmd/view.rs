@@ -63,7 +63,7 @@ pub struct Args {
     #[arg(long)]
     light: PathBuf,
     /// Layout of the light map (default: from its aspect ratio).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::common::layout_names(), ignore_case = true)]
     layout: Option<String>,
     /// Set NaN/Inf and negative texels of the map to zero instead of failing.
     #[arg(long)]
