@@ -45,14 +45,14 @@ hyperfine -N -w 2 -r 10 --export-markdown "$W/commands.md" \
   "$S project $W/angular.pfm --layout angular --lmax 2 -o $W/o.json" \
   "$S project $W/vcross.pfm --layout vcross --lmax 2 -o $W/o.json" \
   "$S convert $W/big.pfm --to latlong --size 256 -o $W/small.pfm" \
-  "$S reconstruct $W/grace.json --layout latlong --size 64 -o $W/r.pfm --compare $W/big.pfm"
+  "$S reconstruct $W/grace.json --to latlong --size 64 -o $W/r.pfm --compare $W/big.pfm"
 cat "$W/commands.md"
 echo "## 2. decoders against reading bytes and memcpy (one process)"
 target/release/examples/bench_read --reps 7 "$W/big.pfm" "$W/big.hdr" "$W/big.exr"
 echo "## 3. peak memory (decoded image: 4096·2048·12 = 100663296 bytes)"
 for c in "project $W/big.pfm --layout latlong --lmax 2 -o $W/o.json" "project $W/big.hdr --layout latlong --lmax 2 -o $W/o.json" \
          "project $W/big.exr --layout latlong --lmax 2 -o $W/o.json" "convert $W/big.pfm --to latlong --size 256 -o $W/small.pfm" \
-         "reconstruct $W/grace.json --layout latlong --size 64 -o $W/r.pfm --compare $W/big.pfm"; do
+         "reconstruct $W/grace.json --to latlong --size 64 -o $W/r.pfm --compare $W/big.pfm"; do
   kb=$( { /usr/bin/time -v $S $c >/dev/null; } 2>&1 | awk '/Maximum resident/ {print $6}')
   echo "| shlight ${c%% *} $(basename $(echo $c | awk '{print $2}')) | $kb KiB | $(awk -v k=$kb 'BEGIN{printf "%.3f", k*1024/100663296}') × decoded |"
 done

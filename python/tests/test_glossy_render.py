@@ -149,7 +149,7 @@ def test_render_options_and_inputs_match_the_cli(cli, bunny, probe, light, tmp_p
     out = tmp_path / "a.pfm"
     cov = tmp_path / "cov.pfm"
     cli.run("render", bunny, "--light", lj, "--mode", "shadowed", "--samples", 16, "--size", "40x30", "--camera", cam,
-            "--rotate-light", "axis-angle:0,1,0,60", "--background", "black", "--albedo", 0.7, "--coverage", cov, "-q", "-o", out)
+            "--rotate", "axis-angle:0,1,0,60", "--background", "black", "--albedo", 0.7, "--coverage", cov, "-q", "-o", out)
     img, info = shlight.render(mesh, c, "shadowed", samples=16, size="40x30", camera=cam, rotate_light="axis-angle:0,1,0,60",
                                background="black", albedo=0.7, return_info=True)
     assert np.array_equal(img, read_pfm(out))
@@ -175,7 +175,7 @@ def test_render_options_and_inputs_match_the_cli(cli, bunny, probe, light, tmp_p
     sp = tmp_path / "m.shrm"
     cli.run("shrm", "build", probe, "--brdf", "phong:s=8", "-o", sp)
     out = tmp_path / "c.pfm"
-    cli.run("render", bunny, "--light", probe, "--mode", "shrm", "--shrm", sp, "--rotate-light", "quaternion:0.9,0,0.3,0.1", "--size", 32, "-q", "-o", out)
+    cli.run("render", bunny, "--light", probe, "--mode", "shrm", "--shrm", sp, "--rotate", "quaternion:0.9,0,0.3,0.1", "--size", 32, "-q", "-o", out)
     for s in (str(sp), shlight.Shrm.load(sp)):
         img = shlight.render(mesh, str(probe), "shrm", shrm=s, rotate_light="quaternion:0.9,0,0.3,0.1", size=32)
         assert np.array_equal(img, read_pfm(out))

@@ -70,7 +70,7 @@ def test_reconstruct_equals_the_cli(data, cli, tmp_path, layout, size, ext):
     cli.run("project", data / LATLONG, "--lmax", 6, "-o", coeffs)
     c = np.array(__import__("json").loads(coeffs.read_text())["coefficients"])
     out = str(tmp_path / (f"r_{{face}}.{ext}" if layout == "faces" else f"r.{ext}"))
-    cli.run("reconstruct", coeffs, "--layout", layout, "--size", size, "--window", "lanczos", "-o", out)
+    cli.run("reconstruct", coeffs, "--to", layout, "--size", size, "--window", "lanczos", "-o", out)
     got = shlight.reconstruct(c, layout, size, window="lanczos")
     if layout == "faces":
         want = np.stack([shlight.read_image(out.replace("{face}", f)) for f in ["px", "nx", "py", "ny", "pz", "nz"]])

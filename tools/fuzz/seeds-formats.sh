@@ -98,11 +98,11 @@ prt|cpca)
   for f in "$tmp"/parts/*; do put prt "part-$(basename "$f")" "$f"; done
   ;;
 shrm)
-  "$B" shrm build "$tmp/env.hdr" --brdf phong:s=8 --lmax 4 --view-lmax 1 --size 8 -o "$tmp/phong.shrm" 2>/dev/null
-  "$B" shrm build "$tmp/env.hdr" --brdf lambert --lmax 2 --view-lmax 0 --size 4 -o "$tmp/lambert.shrm" 2>/dev/null
-  "$B" shrm build "$tmp/env.hdr" --brdf ggx:alpha=0.3,f0=0.04 --lmax 6 --view-lmax 2 --size 6 -o "$tmp/ggx.shrm" 2>/dev/null
+  "$B" shrm build "$tmp/env.hdr" --brdf phong:s=8 --lmax 4 --view-lmax 1 --grid 8 -o "$tmp/phong.shrm" 2>/dev/null
+  "$B" shrm build "$tmp/env.hdr" --brdf lambert --lmax 2 --view-lmax 0 --grid 4 -o "$tmp/lambert.shrm" 2>/dev/null
+  "$B" shrm build "$tmp/env.hdr" --brdf ggx:alpha=0.3,f0=0.04 --lmax 6 --view-lmax 2 --grid 6 -o "$tmp/ggx.shrm" 2>/dev/null
   "$B" light add --lmax 3 --channels 1 --directional 0,1,0,3 -o "$tmp/grey.json"
-  "$B" shrm build "$tmp/grey.json" --brdf blinn:s=20 --lmax 3 --view-lmax 2 --size 5 -o "$tmp/grey.shrm" 2>/dev/null
+  "$B" shrm build "$tmp/grey.json" --brdf blinn:s=20 --lmax 3 --view-lmax 2 --grid 5 -o "$tmp/grey.shrm" 2>/dev/null
   for p in phong lambert ggx grey; do put shrm "$p.shrm" "$tmp/$p.shrm"; done
   ;;
 brdf_table)
@@ -134,7 +134,7 @@ for name, dims in [("grey", (5, 5, 4, 1)), ("rgb", (7, 9, 5, 3))]:
         f.write(b"SHLTBRDF" + struct.pack("<5I", 1, ni, no, nphi, ch) + struct.pack("<%df" % len(v), *v))
 PY
   for p in grey rgb; do
-    "$B" shrm build "$tmp/env.hdr" --brdf "table:file=$tmp/$p.txt" --lmax 2 --view-lmax 1 --size 4 -o "$tmp/t.shrm" 2>/dev/null
+    "$B" shrm build "$tmp/env.hdr" --brdf "table:file=$tmp/$p.txt" --lmax 2 --view-lmax 1 --grid 4 -o "$tmp/t.shrm" 2>/dev/null
     put brdf_table "$p.txt" "$tmp/$p.txt"
     put brdf_table "$p.bin" "$tmp/$p.bin"
   done

@@ -16,8 +16,8 @@ shlight=target/release/shlight
 [ -x "$shlight" ] || cargo build --release -q -p shlight
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$shlight" convert data/probes/probulator_grace_latlong.hdr --to latlong --size 32x16 --tonemap reinhard -o "$tmp/ll32.png"
-"$shlight" convert data/probes/grace_probe.hdr --to angular --size 24 --tonemap reinhard -o "$tmp/ang24.png"
+"$shlight" convert data/probes/probulator_grace_latlong.hdr --to latlong --size 32x16 --tone-map reinhard -o "$tmp/ll32.png"
+"$shlight" convert data/probes/grace_probe.hdr --to angular --size 24 --tone-map reinhard -o "$tmp/ang24.png"
 mkdir -p "$corpus/png" "$corpus/jpeg"
 .venv/bin/python - "$tmp" "$corpus" <<'PY'
 import struct, sys, zlib

@@ -1,6 +1,6 @@
 // A fixed camera and lighting: the viewer's screenshot equals `shlight render` of the same view
 // within 1% mean relative error over the mesh's interior pixels; and rotating the light (test hook
-// and the UI) changes it exactly as `shlight render --rotate-light` predicts.
+// and the UI) changes it exactly as `shlight render --rotate` predicts.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -61,7 +61,7 @@ test('irradiance equals shlight render from another camera (setCamera)', () =>
 const ROTATIONS = ['axis-angle:0,1,0,90', 'euler-zyz:30,60,-45'];
 for (const rot of ROTATIONS) {
   for (const mode of ['irradiance', 'shadowed', 'interreflected', 'shrm']) {
-    test(`${mode} under setLightRotation('${rot}') equals shlight render --rotate-light`, () => check(`${mode}_rot_${rot.replace(/[^a-z0-9]+/gi, '_')}`, mode, { rotate: rot }));
+    test(`${mode} under setLightRotation('${rot}') equals shlight render --rotate`, () => check(`${mode}_rot_${rot.replace(/[^a-z0-9]+/gi, '_')}`, mode, { rotate: rot }));
   }
 }
 
@@ -102,13 +102,13 @@ async function checkUi(name, mode, spec, act) {
 }
 
 for (const mode of ['shadowed', 'shrm']) {
-  test(`${mode}: the yaw slider at 90 equals shlight render --rotate-light axis-angle:0,1,0,90`, () =>
+  test(`${mode}: the yaw slider at 90 equals shlight render --rotate axis-angle:0,1,0,90`, () =>
     checkUi(`${mode}_ui_yaw90`, mode, 'axis-angle:0,1,0,90', () => setSliders(90, 0, 0)));
-  test(`${mode}: sliders yaw 40, pitch 25, roll -30 equal shlight render --rotate-light Ry·Rx·Rz`, () =>
+  test(`${mode}: sliders yaw 40, pitch 25, roll -30 equal shlight render --rotate Ry·Rx·Rz`, () =>
     checkUi(`${mode}_ui_ypr`, mode, ypr(40, 25, -30), () => setSliders(40, 25, -30)));
 }
 
-test('interreflected: a right-button drag of 120 px (yaw 60°) equals shlight render --rotate-light axis-angle:0,1,0,60', () =>
+test('interreflected: a right-button drag of 120 px (yaw 60°) equals shlight render --rotate axis-angle:0,1,0,60', () =>
   checkUi('interreflected_ui_drag', 'interreflected', 'axis-angle:0,1,0,60', async () => {
     const box = await s.page.locator('canvas').first().boundingBox();
     const x = box.x + 60, y = box.y + box.height / 2;

@@ -19,7 +19,7 @@ run('project', LIGHT, '--lmax', '2', '-o', f('grace.json'));
 run('export', f('grace.json'), '--to', 'threejs-module', '--name', 'grace', '-o', f('grace_probe.mjs'));
 run('export', f('grace.json'), '--to', 'threejs', '--name', 'grace', '-o', f('grace.threejs.json'));
 const [W, H] = [24, 12];
-run('irradiance', f('grace.json'), '--map', 'latlong', '--size', `${W}x${H}`, '-o', f('irr.pfm'));
+run('irradiance', f('grace.json'), '--to', 'latlong', '--size', `${W}x${H}`, '-o', f('irr.pfm'));
 // The module's bare `import ... from 'three'` resolves through a node_modules beside it, which
 // points at the viewer's three (node resolves the link to the same file, so one three instance).
 fs.mkdirSync(f('node_modules'));

@@ -16,7 +16,7 @@ export function viewArgs(mesh, light, { quick = false } = {}) {
 export function renderArgs(mesh, light, mode, { camera, size = SIZE, rotate = null, albedo = null, brdf = SHRM.brdf, phong = 16 } = {}) {
   const a = [mesh, '--light', light, '--mode', mode, '--size', String(size), '--background', 'black', '-q'];
   if (camera) a.push('--camera', cameraSpec(camera));
-  if (rotate) a.push('--rotate-light', rotate);
+  if (rotate) a.push('--rotate', rotate);
   if (albedo != null && mode !== 'shrm') a.push('--albedo', String(albedo));
   if (['unshadowed', 'shadowed', 'interreflected', 'glossy'].includes(mode)) a.push('--lmax', String(BAKE.lmax), '--samples', String(BAKE.samples), '--seed', String(BAKE.seed));
   if (mode === 'interreflected') a.push('--bounces', String(BAKE.bounces));
