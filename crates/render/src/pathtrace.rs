@@ -16,8 +16,16 @@
 //! (back faces block and reflect nothing), two-sided continues from it as from a front hit with
 //! the shading and geometric normals flipped (same albedo). With `B` bounces this
 //! estimates exactly what interreflected PRT with `B` bounces approximates, `B = 0` being
-//! shadowed PRT. The first direction of a pixel's samples is stratified (one jittered sample per
-//! cell of an `a × b` grid, `a·b = spp`); later ones are independent.
+//! shadowed PRT.
+//!
+//! Sample numbers: every random decision of every vertex is low-discrepancy, from Owen-scrambled
+//! Sobol points ([`shlight_sh::sobol`], Burley 2020's padded 2-D pairs): sample `s` of a pixel is
+//! point `s` of the sequence, each pixel has its own scrambling seed, and vertex `d` (0 = the
+//! primary hit) draws pair `3d` for its continuation direction, pair `3d + 1` for its light
+//! sample and pair `3d + 2` for its lobe choice (glossy primary hits). Each 2-D decision over a
+//! pixel's first `2^k` samples is a (0, k, 2)-net (stratified in every dyadic way at once); pairs
+//! are decorrelated by independent shuffles, so the estimate stays unbiased (every sample point
+//! is uniform) and the variance falls faster than `1/spp` where the integrand is smooth.
 //!
 //! With [`Sampling::Mis`] (the default of `shlight render`) every vertex also draws one direction
 //! from the environment's brightness ([`EnvSampler`]) and casts a shadow ray; the two strategies
@@ -34,7 +42,8 @@
 //! map shades. Without a glossy surface the code path and the images are the diffuse tracer's,
 //! bit for bit.
 //!
-//! Determinism: sample `s` of pixel `k` draws from `Rng::stream(seed, k·spp + s)`; pixels are
+//! Determinism: sample `s` of pixel `k` is point `s` of the sequence scrambled by
+//! [`pixel_seed`]`(seed, k)`; pixels are
 //! processed in fixed chunks and each pixel sums its samples in a fixed order, so an image is
 //! bit-identical for a seed on any number of threads.
 use crate::environment::Environment;
@@ -44,7 +53,8 @@ use rayon::prelude::*;
 use shlight_geometry::{spawn_ray, Hit, Ray};
 use shlight_maps::Image;
 use shlight_sh::rng::Rng;
-use shlight_transfer::sampling::{grid_dims, tangent_frame};
+use shlight_sh::sobol::sobol_owen_2d;
+use shlight_transfer::sampling::tangent_frame;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -227,12 +237,43 @@ const PIXELS_PER_TASK: usize = 16;
 
 struct PathState {
     slot: u32,
+    /// The sample's number within its pixel: its point of the Sobol sequence.
     sample: u32,
+    /// The pixel's scrambling seed ([`pixel_seed`]).
+    seed: u32,
     throughput: [f32; 3],
     p: [f32; 3],
     n: [f32; 3],
     ng: [f32; 3],
-    rng: Rng,
+}
+
+/// What a vertex uses a Sobol pair for; vertex `d` uses pairs `PAIRS_PER_VERTEX·d + use`.
+#[derive(Clone, Copy)]
+enum PairUse {
+    /// The continuation direction (cosine-weighted, or the glossy lobe's).
+    Continuation = 0,
+    /// The light sample from the environment's density ([`Sampling::Mis`]).
+    Light = 1,
+    /// The lobe choice of a glossy primary hit (first component; the second is unused).
+    LobeChoice = 2,
+}
+
+/// Sobol pairs each path vertex draws ([`PairUse`]).
+const PAIRS_PER_VERTEX: u32 = 3;
+
+/// The scrambling seed of pixel `k` under the user's `seed`: 32 bits of an independent SplitMix64
+/// stream, so neighbouring pixels' scrambles are unrelated.
+pub fn pixel_seed(seed: u64, k: usize) -> u32 {
+    (Rng::stream(seed, k as u64).next_u64() >> 32) as u32
+}
+
+impl PathState {
+    /// The pair of uniform numbers of this sample for `what` at vertex `depth`.
+    #[inline]
+    fn uniforms(&self, depth: usize, what: PairUse) -> (f64, f64) {
+        let [a, b] = sobol_owen_2d(self.sample, depth as u32 * PAIRS_PER_VERTEX + what as u32, self.seed);
+        (a, b)
+    }
 }
 
 #[inline]
@@ -331,8 +372,8 @@ pub enum Visibility {
 /// between `p_mix` and the environment's density (`w_l = p_l² / (p_l² + p_mix²)`, contribution
 /// `L ρ̂ / p_l · w_l`; an escaping continuation `L ρ̂ / p_mix · p_mix² / (p_mix² + p_l²)`).
 /// Later vertices are exactly the diffuse tracer's. With `bounces = B` a path has at most `B + 1`
-/// segments, as for diffuse. The first direction and light sample of a pixel are stratified as
-/// in the diffuse tracer; the lobe choice draws one more number from the sample's stream.
+/// segments, as for diffuse. The direction, the light sample and the lobe choice are Sobol
+/// pairs of the sample, as in the diffuse tracer (module doc).
 #[allow(clippy::too_many_arguments)]
 pub fn path_trace_glossy(
     scene: &Scene,
@@ -381,7 +422,6 @@ fn trace(
     let two_sided = hits.backfaces == BackFaces::TwoSided;
     let total = pixels.len();
     let done = AtomicUsize::new(0);
-    let (a, b) = grid_dims(o.spp);
     let mesh = &scene.mesh;
     let eps = scene.ray_offset;
     let inv_pi = std::f64::consts::FRAC_1_PI;
@@ -398,6 +438,7 @@ fn trace(
             for (slot, &k) in chunk.iter().enumerate() {
                 let h = hits.hits[k].expect("shaded hits only");
                 let alb = albedo.at(mesh.triangles[h.triangle as usize], h.bary);
+                let seed = pixel_seed(o.seed, k);
                 for s in 0..o.spp {
                     paths.push(PathState {
                         slot: slot as u32,
@@ -406,7 +447,7 @@ fn trace(
                         p: h.position,
                         n: h.normal,
                         ng: h.geo_normal,
-                        rng: Rng::stream(o.seed, (k * o.spp + s) as u64),
+                        seed,
                     });
                 }
             }
@@ -437,10 +478,6 @@ fn trace(
                 gpc.clear();
                 lrgb.clear();
                 for (pi, ps) in paths.iter_mut().enumerate() {
-                    let strat = |r: &mut Rng, s: u32| {
-                        let (i, j) = (s as usize / b, s as usize % b);
-                        ((i as f64 + r.next_f64()) / a as f64, (j as f64 + r.next_f64()) / b as f64)
-                    };
                     if let Some(mat) = glossy_here {
                         let k = chunk[ps.slot as usize];
                         let dv = hits.dirs[k];
@@ -449,8 +486,8 @@ fn trace(
                         // At depth 0 the throughput still holds the hit's albedo.
                         let alb = ps.throughput;
                         let pg = mat.glossy_probability(alb);
-                        let (u1, u2) = strat(&mut ps.rng, ps.sample);
-                        let u0 = ps.rng.next_f64();
+                        let (u1, u2) = ps.uniforms(depth, PairUse::Continuation);
+                        let u0 = ps.uniforms(depth, PairUse::LobeChoice).0;
                         let (d, weight, pc) = match mat.sample(pg, n, v, u0, u1, u2) {
                             Some(w) => {
                                 let p = mat.pdf(pg, n, v, w);
@@ -469,7 +506,7 @@ fn trace(
                         dirs.push(d);
                         rays.push(spawn_ray(ps.p, ps.ng, d, eps, f32::INFINITY));
                         if let Some(es) = &sampler {
-                            let (v1, v2) = strat(&mut ps.rng, ps.sample);
+                            let (v1, v2) = ps.uniforms(depth, PairUse::Light);
                             let (dl, pl) = es.sample(v1, v2);
                             let w = dl.map(|x| x as f64);
                             let kk = mat.kernel(alb, n, v, w);
@@ -485,12 +522,12 @@ fn trace(
                         }
                         continue;
                     }
-                    let (u1, u2) = if depth == 0 { strat(&mut ps.rng, ps.sample) } else { (ps.rng.next_f64(), ps.rng.next_f64()) };
+                    let (u1, u2) = ps.uniforms(depth, PairUse::Continuation);
                     let d = cosine_dir(ps.n, u1, u2);
                     dirs.push(d);
                     rays.push(spawn_ray(ps.p, ps.ng, d, eps, f32::INFINITY));
                     if let Some(es) = &sampler {
-                        let (v1, v2) = if depth == 0 { strat(&mut ps.rng, ps.sample) } else { (ps.rng.next_f64(), ps.rng.next_f64()) };
+                        let (v1, v2) = ps.uniforms(depth, PairUse::Light);
                         let (dl, pl) = es.sample(v1, v2);
                         let c = dot(ps.n, dl) as f64;
                         if c > 0.0 && pl > 0.0 {
@@ -654,10 +691,21 @@ mod tests {
         Environment::Sh(c)
     }
 
+    /// `mesh` with no vertex shared between triangles: flat shading, every shading normal is its
+    /// triangle's geometric normal.
+    fn unshared(mesh: &shlight_geometry::Mesh) -> shlight_geometry::Mesh {
+        let pos: Vec<[f32; 3]> = mesh.triangles.iter().flat_map(|t| t.map(|i| mesh.positions[i as usize])).collect();
+        let tris: Vec<[u32; 3]> = (0..mesh.triangles.len() as u32).map(|t| [3 * t, 3 * t + 1, 3 * t + 2]).collect();
+        shlight_geometry::Mesh::from_triangles(pos, tris).unwrap()
+    }
+
     #[test]
     fn convex_sphere_under_uniform_light_is_albedo_times_light() {
-        // Nothing blocks a convex shape: every path escapes on its first segment.
-        let s = Scene::new(shapes::icosphere([0.0; 3], 1.0, 3), Backend::Obvhs).unwrap();
+        // Nothing blocks a convex shape: every path escapes on its first segment. Flat shaded, so
+        // no cosine direction about a shading normal dips below its triangle (with smooth
+        // normals a grazing direction can enter the sphere and end on a back face).
+        let s = Scene::new(unshared(&shapes::icosphere([0.0; 3], 1.0, 3)), Backend::Obvhs).unwrap();
+        assert!((0..s.mesh.triangles.len()).all(|t| dot(s.shading_normal(t, [0.2, 0.3, 0.5]), s.mesh.geometric_normal(t)) > 0.99999));
         let cam = PerspectiveCamera::framing(&s.mesh.bounds(), 24, 24).unwrap();
         let hb = trace_primary(&s, &cam);
         let o = PathOptions { spp: 4, bounces: 3, seed: 1, sampling: Sampling::Cosine };
@@ -775,18 +823,34 @@ mod tests {
         let s = Scene::new(m, Backend::Obvhs).unwrap();
         let cam = PerspectiveCamera::new(16, 12, [0.5, 1.5, 5.0], [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 40.0).unwrap();
         let hb = trace_primary(&s, &cam);
-        let env = lobe();
         let alb = VertexAlbedo::Constant([0.7; 3]);
-        let run = |sampling, seed| {
-            path_trace(&s, &hb, &env, &alb, &PathOptions { spp: 1024, bounces: 1, seed, sampling }, &|_, _| {}).unwrap().0
+        let run = |env: &Environment, sampling, spp, seed| {
+            path_trace(&s, &hb, env, &alb, &PathOptions { spp, bounces: 1, seed, sampling }, &|_, _| {}).unwrap().0
         };
-        let (c, m1, m2) = (run(Sampling::Cosine, 1), run(Sampling::Mis, 2), run(Sampling::Mis, 3));
+        // The same expected image: means agree under a smooth light.
+        let (c, m1) = (run(&lobe(), Sampling::Cosine, 1024, 1), run(&lobe(), Sampling::Mis, 1024, 2));
         let mean = |i: &Image| i.data().iter().map(|&v| v as f64).sum::<f64>();
         let (sc, sm) = (mean(&c), mean(&m1));
         assert!(sc > 0.0 && ((sm - sc) / sc).abs() < 0.01, "{sm} vs {sc}");
-        // Per pixel, within the noise of the cosine estimate; MIS is the less noisy of the two
-        // (compare two MIS runs with the cosine run's distance to them).
+        // Under a small bright source MIS is the far less noisy: two seeds of it lie closer
+        // together than two seeds of cosine sampling. (Under the smooth lobe the low-discrepancy
+        // cosine directions are already about as good as MIS.)
+        let spot = spot_light();
         let dist = |a: &Image, b: &Image| a.data().iter().zip(b.data()).map(|(x, y)| ((x - y) as f64).powi(2)).sum::<f64>();
-        assert!(dist(&m1, &m2) < dist(&c, &m1), "{} vs {}", dist(&m1, &m2), dist(&c, &m1));
+        let dc = dist(&run(&spot, Sampling::Cosine, 64, 3), &run(&spot, Sampling::Cosine, 64, 4));
+        let dm = dist(&run(&spot, Sampling::Mis, 64, 3), &run(&spot, Sampling::Mis, 64, 4));
+        assert!(dm < 0.25 * dc, "MIS {dm} vs cosine {dc}");
+    }
+
+    /// A lat-long map of radiance 0.05 with a patch of radiance 40 (about 0.13 sr) up high.
+    fn spot_light() -> Environment {
+        let mut img = Image::new(64, 32).unwrap();
+        for y in 0..32 {
+            for x in 0..64 {
+                let bright = (4..8).contains(&y) && (20..26).contains(&x);
+                img.set(x, y, [if bright { 40.0 } else { 0.05 }; 3]);
+            }
+        }
+        Environment::Map { map: shlight_maps::EnvMap::new(shlight_maps::Layout::LatLong, img).unwrap(), rotation: None }
     }
 }
