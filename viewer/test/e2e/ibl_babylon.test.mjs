@@ -6,6 +6,10 @@
 // irradianceVector = reflectionMatrix · normalW; harmonicsFunctions' polynomial, which is
 // E/π) at the world normal of each glTF normal under the loader's __root__ node, and compared
 // with shlight's own irradiance SH (irradiance.json, evaluated here with the real SH basis).
+// The specular faces' orientation is checked by Babylon too: the mip-0 faces exactly as the
+// loader hands them to the GPU upload go through Babylon's own cube-map reader
+// (CubeMapToSphericalPolynomialTools, its file-face orientation of a GL cube), whose irradiance
+// must match shlight's; mirrored, swapped or flipped face layouts must not.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -21,11 +25,13 @@ import '@babylonjs/core/Materials/Textures/baseTexture.polynomial.js'; // BaseTe
 import { LoadAssetContainerAsync } from '@babylonjs/core/Loading/sceneLoader.js';
 import { PBRMaterial } from '@babylonjs/core/Materials/PBR/pbrMaterial.js';
 import '@babylonjs/loaders/glTF/2.0/index.js';
+import { CubeMapToSphericalPolynomialTools } from '@babylonjs/core/Misc/HighDynamicRange/cubemapToSphericalPolynomial.js';
+import zlib from 'node:zlib';
 import { SHLIGHT, LIGHT, outDir } from './lib/paths.mjs';
 
 const dir = outDir('ibl_babylon');
 const f = (n) => path.join(dir, n);
-execFileSync(SHLIGHT, ['ibl', LIGHT, '-o', dir, '--size', '16', '--format', 'gltf'], { stdio: ['ignore', 'pipe', 'pipe'] });
+execFileSync(SHLIGHT, ['ibl', LIGHT, '-o', dir, '--size', '64', '--format', 'gltf'], { stdio: ['ignore', 'pipe', 'pipe'] });
 const gltfText = fs.readFileSync(f('ibl.gltf'), 'utf8');
 const gltf = JSON.parse(gltfText);
 
@@ -176,4 +182,129 @@ test("in a right-handed Babylon scene the same document with rotation [0, 1, 0, 
   } finally {
     gltf.extensions.EXT_lights_image_based.lights[0].rotation = saved;
   }
+});
+
+/** An 8-bit RGBA, non-interlaced PNG (what the RGBD faces are): width and the raw RGBA bytes. */
+function decodePng(bytes) {
+  const buf = Buffer.from(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  assert.equal(buf.toString('latin1', 1, 4), 'PNG');
+  let at = 8;
+  let width = 0, height = 0;
+  const idat = [];
+  while (at < buf.length) {
+    const len = buf.readUInt32BE(at);
+    const type = buf.toString('latin1', at + 4, at + 8);
+    const body = buf.subarray(at + 8, at + 8 + len);
+    if (type === 'IHDR') {
+      width = body.readUInt32BE(0);
+      height = body.readUInt32BE(4);
+      assert.deepEqual([body[8], body[9], body[12]], [8, 6, 0], 'RGBA8, not interlaced');
+    } else if (type === 'IDAT') {
+      idat.push(body);
+    }
+    at += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = 4 * width;
+  const out = new Uint8Array(stride * height);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= 4 ? out[y * stride + i - 4] : 0;
+      const b = y > 0 ? out[(y - 1) * stride + i] : 0;
+      const c = i >= 4 && y > 0 ? out[(y - 1) * stride + i - 4] : 0;
+      const p = a + b - c;
+      const pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const pred = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][filter];
+      out[y * stride + i] = (line[i] + pred) & 255;
+    }
+  }
+  return { width, rgba: out };
+}
+
+/** RGBD to linear RGBA floats as Babylon's rgbdDecode shader does (fromRGBD: toLinearSpace =
+ * pow 2.2 of rgb/255, divided by alpha/255). */
+function fromRgbd(rgba) {
+  const out = new Float32Array(rgba.length);
+  for (let i = 0; i < rgba.length; i += 4) {
+    const d = rgba[i + 3] / 255;
+    for (let k = 0; k < 3; k++) out[i + k] = Math.pow(rgba[i + k] / 255, 2.2) / d;
+    out[i + 3] = 1;
+  }
+  return out;
+}
+
+/** A face (n×n RGBA floats) turned a quarter turn (texel (x, y) from (y, n−1−x)). */
+function turnFace(face, n) {
+  const out = new Float32Array(face.length);
+  for (let y = 0; y < n; y++) {
+    for (let x = 0; x < n; x++) out.set(face.subarray(4 * ((n - 1 - x) * n + y), 4 * ((n - 1 - x) * n + y) + 4), 4 * (y * n + x));
+  }
+  return out;
+}
+
+/** A face (n×n RGBA floats) mirrored left-right or upside down. */
+function flipFace(face, n, horizontal) {
+  const out = new Float32Array(face.length);
+  for (let y = 0; y < n; y++) {
+    for (let x = 0; x < n; x++) {
+      const [sx, sy] = horizontal ? [n - 1 - x, y] : [x, n - 1 - y];
+      out.set(face.subarray(4 * (sy * n + sx), 4 * (sy * n + sx) + 4), 4 * (y * n + x));
+    }
+  }
+  return out;
+}
+
+test("Babylon's own cube-map reader finds shlight's irradiance in the specular mip 0 as the loader uploads it; wrong face layouts fail", async (t) => {
+  const { container, uploads } = await loadInBabylon(false);
+  const up = uploads[0];
+  // data[0][i] is the PNG the loader uploads to GL face TEXTURE_CUBE_MAP_POSITIVE_X + i of mip 0.
+  const decoded = up.data[0].map((png) => decodePng(png));
+  const n = decoded[0].width;
+  const faces = decoded.map((d) => fromRgbd(d.rgba));
+  const content = container.transformNodes.find((m) => m.name === 'content') ?? container.meshes.find((m) => m.name === 'content');
+  const world = content.computeWorldMatrix(true);
+  const reflection = up.texture.getReflectionTextureMatrix();
+  const want = normals.map((nrm) => shlightIrradiance(nrm));
+  const peak = [0, 1, 2].map((k) => Math.max(...want.map((w) => Math.abs(w[k]))));
+  /** Largest difference, over 50 normals × RGB, between shlight's irradiance and what Babylon
+   * computes from these six faces (right left up down front back = GL faces 0..5), relative to
+   * the channel's largest irradiance over the normals (E nears 0 in blue below the horizon). */
+  const worstFor = (f) => {
+    const sp = CubeMapToSphericalPolynomialTools.ConvertCubeMapToSphericalPolynomial({
+      size: n, right: f[0], left: f[1], up: f[2], down: f[3], front: f[4], back: f[5],
+      format: 5, type: 1, gammaSpace: false, // RGBA, float, linear
+    });
+    let worst = 0;
+    normals.forEach((nrm, i) => {
+      const nw = Vector3.TransformNormal(new Vector3(...nrm), world).normalize();
+      const d = Vector3.TransformNormal(nw, reflection);
+      const got = babylonIrradiance(sp, d);
+      for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(got[k] - want[i][k]) / peak[k]);
+    });
+    return worst;
+  };
+  const worst = worstFor(faces);
+  t.diagnostic(`mip 0 (${n}x${n}, RGBD) read by Babylon: largest difference ${worst.toExponential(2)} of the peak irradiance`);
+  // Tolerance: mip 0 is a 64² resample of the map in 8-bit RGBD, shlight's irradiance the map's
+  // own SH; they agree to 2.5e-3 of the peak (1.4e-2 at 16², from the resample's sampling of the
+  // probe's small bright windows). Every wrong layout below is off by more than 7e-2.
+  const TOL = 0.01;
+  const swap = (f) => [f[1], f[0], f[2], f[3], f[4], f[5]];
+  const wrong = {
+    'unmirrored (the OpenGL faces as KTX holds them)': swap(faces).map((f) => flipFace(f, n, true)),
+    '+X and -X swapped': swap(faces),
+    'every face flipped left-right': faces.map((f) => flipFace(f, n, true)),
+    'every face flipped upside down': faces.map((f) => flipFace(f, n, false)),
+    '+Y and -Y swapped': [faces[0], faces[1], faces[3], faces[2], faces[4], faces[5]],
+    '+Z and -Z swapped': [faces[0], faces[1], faces[2], faces[3], faces[5], faces[4]],
+    '+Y and -Y turned a quarter turn': [faces[0], faces[1], turnFace(faces[2], n), turnFace(faces[3], n), faces[4], faces[5]],
+  };
+  for (const [what, f] of Object.entries(wrong)) {
+    const w = worstFor(f);
+    t.diagnostic(`${what}: ${w.toExponential(2)}`);
+    assert.ok(w > 3 * TOL, `${what}: ${w} (the layout check must be able to fail)`);
+  }
+  assert.ok(worst < TOL, `largest relative difference ${worst}`);
 });
