@@ -1,6 +1,8 @@
 //! Side by side (issue 16): the FFT shlight carried until commit 659a59a (glossy/src/fft.rs) vs
 //! rustfft, and shlight's symmetric eigen-solver
-//! (transfer/src/eigen.rs) vs nalgebra's SymmetricEigen and faer's self_adjoint_eigen.
+//! (transfer/src/eigen.rs) vs nalgebra's SymmetricEigen and faer's self_adjoint_eigen, and the
+//! figure labels' bitmap font vs ab_glyph (font.rs).
+mod font;
 #[allow(dead_code)]
 mod ours_fft;
 #[allow(dead_code)]
@@ -107,4 +109,5 @@ fn main() {
         let t_f = time(|| { std::hint::black_box(fm.self_adjoint_eigen(faer::Side::Lower).unwrap()); }, min);
         println!("{:>5} {:>10.3} {:>10.3} {:>10.3} {:>9.1e} {:>9.1e} {:>9.1e} {:>9.1e} {:>9.1e} {:>9.1e}", n, t_o * 1e3, t_n * 1e3, t_f * 1e3, or_, nr, fr, oo, no, fo);
     }
+    font::run(&|f, s| time(f, s));
 }

@@ -18,7 +18,7 @@
 //! faces); [`Mask::Coverage`] takes a coverage image such as the one `shlight render --coverage`
 //! writes (compared where its luminance is above 0.5).
 use crate::error::{RenderError, Result};
-use crate::font::{draw_text, text_height, text_width};
+use crate::font::{draw_text, draw_text_vertical, fit_px, text_height, text_width};
 use shlight_maps::io::ldr::srgb_to_linear;
 use shlight_maps::Image;
 use shlight_sh::irradiance::{relative_error_floored, RelativeFloor, LUMINANCE};
@@ -214,8 +214,41 @@ pub fn percent_label(x: f64) -> String {
     format!("{p:.2e}%")
 }
 
+/// What the heat map's colour bar is labelled with, longest first: the first that fits along the
+/// bar is drawn (turned, reading upward, right of the tick labels).
+pub const HEAT_MAP_MEASURE: [&str; 3] = ["relative error of luminance", "relative error", "rel. error"];
+
+/// The smallest line height the measure is drawn at (px).
+const MEASURE_MIN_PX: f32 = 9.0;
+
+/// Sizes of the heat map's colour bar for a map `height` pixels tall: tick labels of `tick_px`,
+/// the bar from row `top` (the range) to row `bottom` (0), `gap` pixels right of the map.
+struct BarLayout {
+    tick_px: f32,
+    top: usize,
+    bottom: usize,
+    gap: usize,
+    bar_w: usize,
+}
+
+impl BarLayout {
+    fn new(height: usize) -> Self {
+        // Tick lines a sixth of the height, 10 to 20 px (digits 0.63 of that): three labels' ink
+        // stays apart from 30 rows up.
+        let tick_px = (height as f32 / 6.0).floor().clamp(10.0, 20.0);
+        let th = text_height(tick_px);
+        // Inset by half a label (and a row) so the end labels, centred on the ends, stay inside.
+        let top = th / 2 + 1;
+        let bottom = height.saturating_sub(th / 2 + 2).max(top);
+        BarLayout { tick_px, top, bottom, gap: 4, bar_w: (tick_px * 0.6).round() as usize }
+    }
+}
+
 /// The relative errors as a heat map (viridis from 0 to `range`, clamped above; masked pixels
-/// dark grey) with a vertical colour bar and its labels (0, range/2, range) on the right.
+/// dark grey) with a vertical colour bar on the right: ticks and labels at 0, range/2 and range
+/// (percent), and the measure ([`HEAT_MAP_MEASURE`]) along the bar, every label inside the image
+/// with at least a pixel to spare (the measure is left out on maps too short to hold
+/// "rel. error" at 7 px, under about 40 rows). The image is as tall as the map, wider by the bar.
 pub fn heat_map(rel: &[Option<f64>], width: usize, height: usize, range: f64) -> Result<Image> {
     if rel.len() != width * height {
         return Err(RenderError::new(format!("{} errors for a {width}×{height} image", rel.len())));
@@ -223,11 +256,20 @@ pub fn heat_map(rel: &[Option<f64>], width: usize, height: usize, range: f64) ->
     if !(range > 0.0 && range.is_finite()) {
         return Err(RenderError::new(format!("the heat map's range {range} must be a positive number")));
     }
-    let scale = if height >= 200 { 2 } else { 1 };
+    let b = BarLayout::new(height);
     let labels = [percent_label(range), percent_label(range / 2.0), percent_label(0.0)];
-    let label_w = labels.iter().map(|l| text_width(l, scale)).max().unwrap_or(0);
-    let (gap, bar_w) = (4 * scale, 6 * scale);
-    let extra = gap + bar_w + 4 * scale + label_w + 2 * scale;
+    let label_w = labels.iter().map(|l| text_width(l, b.tick_px)).max().unwrap_or(0);
+    let th = text_height(b.tick_px);
+    // The measure, turned: as long as the bar allows, at most the ticks' size.
+    let along = b.bottom + 1 - b.top.min(b.bottom + 1);
+    let measure = HEAT_MAP_MEASURE.iter().find_map(|m| fit_px(m, along, MEASURE_MIN_PX, b.tick_px).map(|px| (*m, px)));
+    // Tick marks, then a space of a third of the labels' height so that a mark does not read as
+    // a minus sign.
+    let (tick_len, space, pad) = (3, (b.tick_px / 3.0).round() as usize, 3);
+    let x0 = width + b.gap;
+    let lx = x0 + b.bar_w + tick_len + space;
+    let mx = lx + label_w + pad;
+    let extra = b.gap + b.bar_w + tick_len + space + label_w + pad + measure.map_or(0, |(_, px)| text_height(px) + pad);
     let mut img = Image::new(width + extra, height)?;
     for y in 0..height {
         for x in 0..width {
@@ -238,27 +280,29 @@ pub fn heat_map(rel: &[Option<f64>], width: usize, height: usize, range: f64) ->
             img.set(x, y, c);
         }
     }
-    // The bar: top = range, bottom = 0, inset so the labels fit.
-    let th = text_height(scale);
-    let (top, bottom) = (th / 2, height.saturating_sub(th / 2 + 1));
-    let x0 = width + gap;
-    if bottom > top {
-        for y in top..=bottom {
-            let t = (bottom - y) as f64 / (bottom - top) as f64;
-            for x in x0..x0 + bar_w {
+    // The bar: top = range, bottom = 0.
+    if b.bottom > b.top {
+        for y in b.top..=b.bottom {
+            let t = (b.bottom - y) as f64 / (b.bottom - b.top) as f64;
+            for x in x0..x0 + b.bar_w {
                 img.set(x, y, viridis(t));
             }
         }
     }
     let white = [0.9f32; 3];
-    let lx = x0 + bar_w + 4 * scale;
-    let ys = [top, (top + bottom) / 2, bottom];
+    let ys = [b.top, (b.top + b.bottom) / 2, b.bottom];
     for (l, &yc) in labels.iter().zip(&ys) {
-        let y = yc.saturating_sub(th / 2).min(height.saturating_sub(th));
-        draw_text(&mut img, lx, y, l, scale, white);
-        for x in x0 + bar_w..x0 + bar_w + 2 * scale {
+        // Centred on the tick, kept a row inside the image.
+        let y = yc.saturating_sub(th / 2).clamp(1, height.saturating_sub(th + 1).max(1));
+        draw_text(&mut img, lx, y, l, b.tick_px, white);
+        for x in x0 + b.bar_w..x0 + b.bar_w + tick_len {
             img.set(x, yc, white);
         }
+    }
+    if let Some((m, px)) = measure {
+        // Centred along the bar.
+        let y = b.top + (along - text_width(m, px)) / 2;
+        draw_text_vertical(&mut img, mx, y, m, px, white);
     }
     Ok(img)
 }
@@ -335,14 +379,43 @@ mod tests {
         assert!(close(m.get(1, 5), viridis(1.0 / 32.0 * 2.0)));
         assert_eq!(m.get(w - 1, 5), viridis(1.0)); // clamped above the range
         // The bar runs from viridis(0) at the bottom to viridis(1) at the top.
-        let bx = w + 4 + 1;
-        assert_eq!(m.get(bx, h - 4), viridis(0.0));
-        assert_eq!(m.get(bx, 3), viridis(1.0));
+        let b = BarLayout::new(h);
+        let bx = w + b.gap + 1;
+        assert_eq!(m.get(bx, b.bottom), viridis(0.0));
+        assert_eq!(m.get(bx, b.top), viridis(1.0));
         assert!(heat_map(&rel[1..], w, h, 0.1).is_err());
         assert!(heat_map(&rel, w, h, 0.0).is_err());
         // viridis endpoints in sRGB.
         let e = viridis(0.0);
         assert!((shlight_maps::io::ldr::linear_to_srgb(e[0]) * 255.0 - 68.0).abs() < 0.5);
+    }
+
+    #[test]
+    fn colour_bar_and_labels_stay_inside_the_image() {
+        // Every size the demo and the tests draw: the bar and every label pixel a pixel or more
+        // from the border, the measure present from 40 rows up, the range's label at the top.
+        for (w, h, range) in [(40, 30, 0.2), (48, 48, 0.05), (64, 64, 0.0125), (96, 96, 0.25), (128, 128, 1e-3), (256, 256, 20.0)] {
+            let rel: Vec<Option<f64>> = (0..w * h).map(|k| Some((k / w) as f64 / h as f64 * range)).collect();
+            let m = heat_map(&rel, w, h, range).unwrap();
+            assert_eq!(m.height(), h);
+            let lit = |x: usize, y: usize| m.get(x, y).iter().any(|&c| c > 0.0);
+            let mut cols_with_ink = Vec::new();
+            for y in 0..h {
+                for x in w..m.width() {
+                    if lit(x, y) {
+                        assert!(y >= 1 && y + 1 < h && x + 1 < m.width(), "{w}×{h}: ({x}, {y}) touches the border ({}×{h})", m.width());
+                        cols_with_ink.push(x);
+                    }
+                }
+            }
+            let b = BarLayout::new(h);
+            assert!(b.top >= 1 && b.bottom + 2 <= h && b.bottom > b.top, "{w}×{h}");
+            // The measure's column is right of the tick labels: ink beyond them when it fits.
+            let widest = [percent_label(range), percent_label(range / 2.0), percent_label(0.0)].iter().map(|l| text_width(l, b.tick_px)).max().unwrap();
+            let tick_end = w + b.gap + b.bar_w + 3 + (b.tick_px / 3.0).round() as usize + widest;
+            let has_measure = cols_with_ink.iter().any(|&x| x > tick_end + 1);
+            assert_eq!(has_measure, h >= 40, "{w}×{h}");
+        }
     }
 
     #[test]

@@ -1,7 +1,9 @@
 //! The comparison figures of R&H 2001 on a sphere: diffuse with brute-force irradiance, diffuse
 //! with the SH approximation, their difference, and mirror spheres of an SH reconstruction (the
 //! ringing figure). All take a [`GBuffer`] (normally [`GBuffer::unit_sphere`]) so a mesh works too.
+//! [`titled_row`] lays figures side by side under their titles (the SHRM panel).
 use crate::camera::GBuffer;
+use crate::font::{draw_text, fit_px, text_height, text_width};
 use shlight_maps::brute_force::{diffuse_convolution, TexelSet};
 use shlight_maps::{Image, MapError};
 use shlight_sh::irradiance::{irradiance_coeffs, LUMINANCE};
@@ -52,6 +54,59 @@ pub fn difference(a: &Image, b: &Image, gain: f32) -> Result<Image, MapError> {
     }
     let data = a.data().iter().zip(b.data()).map(|(x, y)| (x - y).abs() * gain).collect();
     Image::from_data(a.width(), a.height(), data)
+}
+
+/// Images side by side, each under its title (centred, antialiased, in `text_rgb`, linear), on a
+/// black strip as tall as the title line plus a margin: the labelled panel of
+/// `shlight shrm render-sphere --what panel`. The titles' size is a twelfth of the tallest image
+/// (10 to 20 px), smaller for a title that would not fit over its image (down to 8 px), and a
+/// title too long even then is cut with "…" so that no text leaves its column. The images keep
+/// their pixels; they are top-aligned when their heights differ. `text_rgb` is in the images'
+/// units: pass a value that the output's exposure and tone map take to white.
+pub fn titled_row(images: &[(&Image, &str)], text_rgb: [f32; 3]) -> Result<Image, MapError> {
+    if images.is_empty() {
+        return Err(MapError::Invalid("a panel needs at least one image".into()));
+    }
+    let tallest = images.iter().map(|(i, _)| i.height()).max().unwrap_or(0);
+    let px = (tallest as f32 / 12.0).floor().clamp(10.0, 20.0);
+    let margin = (px / 4.0).ceil() as usize;
+    let strip = text_height(px) + 2 * margin;
+    let width: usize = images.iter().map(|(i, _)| i.width()).sum();
+    let mut out = Image::new(width, tallest + strip)?;
+    let mut x0 = 0;
+    for (img, title) in images {
+        for y in 0..img.height() {
+            for x in 0..img.width() {
+                out.set(x0 + x, strip + y, img.get(x, y));
+            }
+        }
+        let room = img.width().saturating_sub(2 * margin);
+        let (text, tpx) = fit_title(title, room, px);
+        if let Some(tpx) = tpx {
+            let tx = x0 + (img.width() - text_width(&text, tpx)) / 2;
+            let ty = margin + (text_height(px) - text_height(tpx)) / 2;
+            draw_text(&mut out, tx, ty, &text, tpx, text_rgb);
+        }
+        x0 += img.width();
+    }
+    Ok(out)
+}
+
+/// `title` at the largest size from `px` down to 8 px that fits `room` pixels, else cut to fit at
+/// 8 px with "…" (`None`: not even "…" fits).
+fn fit_title(title: &str, room: usize, px: f32) -> (String, Option<f32>) {
+    const MIN_PX: f32 = 8.0;
+    if let Some(p) = fit_px(title, room, MIN_PX, px) {
+        return (title.to_string(), Some(p));
+    }
+    let chars: Vec<char> = title.chars().collect();
+    for n in (0..chars.len()).rev() {
+        let t: String = chars[..n].iter().collect::<String>() + "…";
+        if text_width(&t, MIN_PX) <= room {
+            return (t, Some(MIN_PX));
+        }
+    }
+    (String::new(), None)
 }
 
 /// A mirror: the SH reconstruction of the radiance in the reflected direction of every point.
@@ -117,6 +172,38 @@ mod tests {
         assert!((m.get(8, 8)[2] - 1.0).abs() < 1e-6);
         let d = difference(&img, &m, 10.0).unwrap();
         assert!((d.get(8, 8)[0] - 5.0).abs() < 1e-5 && d.get(0, 0) == [0.0; 3]);
+    }
+
+    #[test]
+    fn titled_row_keeps_the_pixels_and_the_titles_inside_their_columns() {
+        let a = Image::from_data(60, 40, vec![0.25; 60 * 40 * 3]).unwrap();
+        let b = Image::from_data(30, 50, vec![0.5; 30 * 50 * 3]).unwrap();
+        let long = "a title far too long for thirty pixels";
+        let p = titled_row(&[(&a, "SHRM"), (&b, long)], [100.0; 3]).unwrap();
+        // 50 px tall at most: 10 px titles, margins of 3 above and below.
+        let strip = 10 + 2 * 3;
+        assert_eq!((p.width(), p.height()), (90, 50 + strip));
+        assert_eq!(p.get(10, strip), [0.25; 3]);
+        assert_eq!(p.get(59, strip + 39), [0.25; 3]);
+        assert_eq!(p.get(59, strip + 40), [0.0; 3], "below the shorter image: black");
+        assert_eq!(p.get(60, strip + 49), [0.5; 3]);
+        // Title ink only in the strip, inside each column less its margins, and both drawn.
+        let mut ink = [0usize; 2];
+        for y in 0..strip {
+            for x in 0..90 {
+                if p.get(x, y)[0] > 0.0 {
+                    let col = usize::from(x >= 60);
+                    let (lo, hi) = if col == 0 { (3, 57) } else { (63, 87) };
+                    assert!((lo..hi).contains(&x) && y >= 1 && y + 1 < strip, "({x}, {y})");
+                    ink[col] += 1;
+                }
+            }
+        }
+        assert!(ink[0] > 20 && ink[1] > 5, "{ink:?}");
+        assert_eq!(fit_title(long, 24, 10.0).1, Some(8.0));
+        assert!(fit_title(long, 24, 10.0).0.ends_with('…'));
+        assert_eq!(fit_title("SHRM", 1000, 10.0), ("SHRM".to_string(), Some(10.0)));
+        assert!(titled_row(&[], [1.0; 3]).is_err());
     }
 
     #[test]
