@@ -288,8 +288,8 @@ fn measure_methods() {
     for source in [128usize, 256] {
         show(&format!("auto, source cube {source}"), chain_errors_with(Choice::Auto, |o| o.source_size = source));
     }
-    for samples in [8192u32, 32768] {
-        for source in [64usize, 256] {
+    for samples in [8192u32, 32768, 131072] {
+        for source in [128usize] {
             for bias in [1.0, 0.0] {
                 show(&format!("K&C sampling {samples}, bias {bias}, source cube {source}"), chain_errors_with(Choice::Sampling, |o| { o.samples = samples; o.lod_bias = bias; o.source_size = source; }));
             }
@@ -340,5 +340,52 @@ fn gltf_faces_hold_the_map_mirrored_in_x() {
                 }
             }
         }
+    }
+}
+
+/// The chain of bench/ibl.sh (256², 9 mips, from the 2048×1024 Grace lat-long as given) against
+/// [`brute_force`] over that whole map (2×2 bilinear subsamples of each of its 2 M texels) at
+/// about 100 texels of each of mips 1–3 (every k-th texel of the six faces: the sharp mips, where
+/// the filtered quadrature works, and the first SH one); mean relative error of the luminance with
+/// the floor of [`mip_error`], and the mip's time. `cargo test --release -p shlight-export --test
+/// ibl measure_full_chain -- --ignored --nocapture` (about a minute per configuration on 2 cores).
+#[test]
+#[ignore]
+fn measure_full_chain() {
+    use rayon::prelude::*;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes/probulator_grace_latlong.hdr");
+    let map = shlight_maps::load::load_map(&path, None).expect("the Grace probe loads");
+    let sub = subsamples(&map);
+    let lum = |v: [f64; 3]| 0.2126 * v[0] + 0.7152 * v[1] + 0.0722 * v[2];
+    type Set = Box<dyn Fn(&mut PrefilterOptions)>;
+    let configs: Vec<(&str, Set)> = vec![
+        ("default", Box::new(|_o| {})),
+        ("source cube 1024", Box::new(|o| o.source_size = 1024)),
+        ("source cube 1024, 24 rings", Box::new(|o| { o.source_size = 1024; o.rings = 24; })),
+        ("source cube 1024, 16 rings", Box::new(|o| { o.source_size = 1024; o.rings = 16; })),
+    ];
+    for (what, set) in configs {
+        let mut opts = PrefilterOptions::new(256, &map);
+        set(&mut opts);
+        let chain = ibl::prefilter(&map, &opts).unwrap();
+        let mut cells = Vec::new();
+        for level in &chain.levels[1..4] {
+            let n = level.size();
+            let alpha = level.roughness * level.roughness;
+            let grid = EnvMap::blank(Layout::Faces, n, n).unwrap();
+            let stride = (6 * n * n / 100).max(1);
+            let texels: Vec<(usize, usize, usize)> = (0..6).flat_map(|f| (0..n * n).map(move |i| (f, i % n, i / n))).step_by(stride).collect();
+            let pairs: Vec<(f64, f64)> = texels
+                .par_iter()
+                .map(|&(f, x, y)| {
+                    let g = level.faces[f].get(x, y);
+                    (lum([g[0] as f64, g[1] as f64, g[2] as f64]), lum(brute_force(&map, &sub, grid.texel_dir(f, x, y), alpha)))
+                })
+                .collect();
+            let floor = 1e-3 * pairs.iter().map(|p| p.1).fold(0.0f64, f64::max);
+            let e = pairs.iter().map(|(g, w)| (g - w).abs() / w.max(floor)).sum::<f64>() / pairs.len() as f64;
+            cells.push(format!("r {:.3} {} {:.2} % ({:.1} s)", level.roughness, level.method.name(), 100.0 * e, level.seconds));
+        }
+        eprintln!("{what}: {}", cells.join(" | "));
     }
 }

@@ -38,8 +38,9 @@ pub fn dfg(n_dot_v: f64, roughness: f64) -> (f64, f64) {
     let alpha = roughness * roughness;
     let a2 = alpha * alpha;
     let nv = n_dot_v.clamp(1e-6, 1.0);
-        let (ux, uw) = shlight_sh::quadrature::gauss_legendre(64);
-    let (px, pw) = shlight_sh::quadrature::gauss_legendre(48);
+        // The two rules, computed once (their Newton iterations cost a sixth of a call).
+    static RULES: std::sync::OnceLock<((Vec<f64>, Vec<f64>), (Vec<f64>, Vec<f64>))> = std::sync::OnceLock::new();
+    let ((ux, uw), (px, pw)) = RULES.get_or_init(|| (shlight_sh::quadrature::gauss_legendre(64), shlight_sh::quadrature::gauss_legendre(48)));
     let sv = (1.0 - nv * nv).sqrt();
     // Nothing is visible beyond θ_h = π/4 + θ_v/2 (there l leaves the hemisphere even at φ = 0),
     // where the visible φ range closes like a square root: u runs over [0, u_end] with
@@ -47,7 +48,7 @@ pub fn dfg(n_dot_v: f64, roughness: f64) -> (f64, f64) {
     let c_end2 = (0.25 * PI + 0.5 * nv.acos()).min(0.5 * PI).cos().powi(2);
     let u_end = (1.0 - c_end2) / (1.0 + (a2 - 1.0) * c_end2);
     let (mut a, mut b) = (0.0, 0.0);
-    for (xu, wu0) in ux.iter().zip(&uw) {
+    for (xu, wu0) in ux.iter().zip(uw) {
         let t = 0.5 * (xu + 1.0);
         let u = u_end * (1.0 - (1.0 - t).powi(3));
         // du = u_end · 3 (1 − t)² dt, dt = dx/2; the factor 2 makes `wu` the [0, 1] weight that
@@ -64,7 +65,7 @@ pub fn dfg(n_dot_v: f64, roughness: f64) -> (f64, f64) {
             continue;
         }
         let phi_max = kappa.max(-1.0).acos();
-        for (xp, wp) in px.iter().zip(&pw) {
+        for (xp, wp) in px.iter().zip(pw) {
             let phi = 0.5 * phi_max * (xp + 1.0);
             let vh = sv * s * phi.cos() + nv * c;
             let nl = 2.0 * vh * c - nv;

@@ -11,10 +11,14 @@
 //! * **SH** (frequency space, Ramamoorthi & Hanrahan): `P_lm = f_l L_lm`, the radiance projected
 //!   once to [`PrefilterOptions::sh_lmax`], truncated at the smallest band that meets
 //!   [`PrefilterOptions::sh_target`] by the error estimate below, evaluated per texel.
-//! * **Filtered quadrature** ([`Pyramid::quadrature`]): rings of the lobe at its mass
-//!   quantiles (at most 0.07 rad wide), each cut into at most 64 cells, one look-up per cell in a
-//!   box-filtered mip pyramid of the source cube at the level whose texel spans the cell,
-//!   trilinearly. Used for the sharp mips, where the SH series would need hundreds of bands.
+//! * **Filtered quadrature** ([`quadrature_faces`]) for the sharp mips, where the SH series would
+//!   need hundreds of bands. The lobe is split by a smooth partition of unity in the angle from R
+//!   ([`core_window`]): its core (θ < 0.45 rad) by rings at the lobe's mass quantiles (at most
+//!   0.07 rad wide, none narrower than a source texel), each cut into at most 64 cells, one look-up
+//!   per cell in a box-filtered mip pyramid of the source cube at the level whose texel spans the
+//!   cell, trilinearly; its tail (smooth, nearly band-limited) in SH like the blurry mips, with
+//!   the Funk–Hecke factors of the windowed kernel. The tail was ~40 % of the nodes and most of
+//!   the error of a quadrature-only lobe.
 //!
 //! [`Choice::Sampling`] is Křivánek & Colbert's filtered importance sampling (Hammersley GGX
 //! samples, each read at `lod = ½ log2(Ω_s/Ω_p) + 1`) and [`Choice::Plain`] plain importance
@@ -397,18 +401,19 @@ impl Pyramid {
     }
 
     /// Trilinear look-up at a fractional level (clamped to the pyramid): bilinear within the
-    /// face the direction hits (clamped at its edges) on the two levels around `lod`.
+    /// face the direction hits (clamped at its edges, as `EnvMap::lookup` of a cube) on the two
+    /// levels around `lod`.
     pub fn lookup(&self, dir: [f64; 3], lod: f64) -> [f64; 3] {
         let top = (self.levels.len() - 1) as f64;
         let lod = lod.clamp(0.0, top);
-        let j = lod.floor() as usize;
+        // lod ≥ 0: truncation is floor (f64::floor is a libm call on baseline x86-64).
+        let j = lod as usize;
         let f = lod - j as f64;
-        // The face and its (s, t) once for both levels (what EnvMap::lookup does per level).
+        // The face and its (s, t) once for both levels.
         let (face, s, t) = shlight_maps::CubeFace::from_dir(dir);
         let at = |j: usize| {
             let im = &self.levels[j].images()[face as usize];
-            let n = im.width() as f64;
-            im.bilinear((s + 1.0) * 0.5 * n - 0.5, (t + 1.0) * 0.5 * n - 0.5, false)
+            bilinear_face(im.data(), im.width(), s, t)
         };
         let a = at(j);
         if f == 0.0 || j + 1 >= self.levels.len() {
@@ -551,6 +556,29 @@ fn quadrature_nodes(alpha: f64, rings: usize, omega_p: f64, theta_max: f64, wind
         }
     }
     nodes
+}
+
+/// Bilinear look-up of an `n×n` RGB face (row-major f32 triples) at face coordinates
+/// `(s, t) ∈ [−1, 1]²`, texel centres at `(i + ½)/n`, clamped at the edges: the arithmetic of
+/// `Image::bilinear` without wrap, with the floors as truncations of non-negative values.
+#[inline]
+fn bilinear_face(data: &[f32], n: usize, s: f64, t: f64) -> [f32; 3] {
+    let last = (n - 1) as f64;
+    let fx = ((s + 1.0) * 0.5 * n as f64 - 0.5).clamp(0.0, last);
+    let fy = ((t + 1.0) * 0.5 * n as f64 - 0.5).clamp(0.0, last);
+    let (x0, y0) = (fx as usize, fy as usize);
+    let (ax, ay) = ((fx - x0 as f64) as f32, (fy - y0 as f64) as f32);
+    let (x1, y1) = ((x0 + 1).min(n - 1), (y0 + 1).min(n - 1));
+    let p = |x: usize, y: usize| {
+        let i = 3 * (y * n + x);
+        [data[i], data[i + 1], data[i + 2]]
+    };
+    let (a, b, c, d) = (p(x0, y0), p(x1, y0), p(x0, y1), p(x1, y1));
+    [0, 1, 2].map(|k| {
+        let top = a[k] + (b[k] - a[k]) * ax;
+        let bot = c[k] + (d[k] - c[k]) * ax;
+        top + (bot - top) * ay
+    })
 }
 
 /// 2×2 box filter of a square face (sizes ≥ 2; a 1×1 face is returned as is).
