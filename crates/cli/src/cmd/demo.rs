@@ -46,7 +46,8 @@ use std::time::Instant;
 #[command(after_help = "Examples:\n  \
     shlight demo                      (writes demo-out/index.html)\n  \
     shlight demo --out /tmp/demo --quick\n\n\
---quick runs every stage at small sizes and sample counts (seconds; for tests and CI).")]
+--quick runs every stage at small sizes and sample counts (about 10 s on 2 cores: a first look, tests\n\
+and CI; its viewer's glossy mode at lmax 2).")]
 pub struct Args {
     /// Output folder (created if missing).
     #[arg(long, default_value = "demo-out")]
@@ -236,7 +237,7 @@ impl Demo {
                 format!("error vs the peak: mean {}, max {}", pct(st.mean_vs_peak), pct(st.max_vs_peak)),
                 format!("relative error: mean {}, max {}", pct(st.mean_rel), pct(st.max_rel)),
                 format!("RMSE {:.3e}, PSNR {:.1} dB", st.rmse, st.psnr),
-                format!("scale 0 – {}", percent_label(range)),
+                format!("heat map: relative error of the luminance, 0 – {} (bar)", percent_label(range)),
             ],
         };
         Ok((st, fig))
@@ -671,7 +672,9 @@ pub fn run(a: Args) -> Result<()> {
         samples: s.samples.min(256),
         bounces: s.bounces,
         seed: 1,
-        glossy: Some(crate::cmd::view::GlossyOptions { lmax: 4, phong: s.phong, clusters: 32, pca: 6 }),
+        // --quick: glossy transfer at lmax 2 (81 floats per vertex instead of 625), whose CPCA fit
+        // takes 2 s instead of 12 s on the res2 bunny.
+        glossy: Some(crate::cmd::view::GlossyOptions { lmax: if s.quick { 2 } else { 4 }, phong: s.phong, clusters: 32, pca: 6 }),
         brdf: Some(crate::cmd::render::DEFAULT_BRDF.into()),
         backend: shlight_geometry::Backend::default(),
         weld: false,
