@@ -1,5 +1,5 @@
-//! Every trace mode (single rays, packets of 4/8/16, one coherent stream) gives the single-ray
-//! answers bit for bit: the same occlusion bits, and the same closest hit (triangle, and `t`, `u`,
+//! Every trace mode of the coherent calls (single rays, packets of 4/8/16, one coherent stream)
+//! gives the single-ray answers bit for bit: the same occlusion bits, and the same closest hit (triangle, and `t`, `u`,
 //! `v` compared as bits). The reference is the single-ray path of the same backend, which the
 //! agreement tests check against obvhs and against closed forms.
 //!
@@ -31,7 +31,7 @@ fn same_as_single(name: &str, mesh: &Mesh, backend: Backend, batches: &[Vec<Ray>
             .iter()
             .map(|b| {
                 let mut o = vec![false; b.len()];
-                t.occluded(b, &mut o);
+                t.occluded_coherent(b, &mut o);
                 o
             })
             .collect();
@@ -39,7 +39,7 @@ fn same_as_single(name: &str, mesh: &Mesh, backend: Backend, batches: &[Vec<Ray>
             .iter()
             .map(|b| {
                 let mut o = vec![None; b.len()];
-                t.closest_hit(b, &mut o);
+                t.closest_hit_coherent(b, &mut o);
                 o
             })
             .collect();

@@ -375,10 +375,10 @@ impl Scratch {
         let k = self.rays.len();
         if interreflect {
             self.hits.resize(k, None);
-            tracer.closest_hit(&self.rays, &mut self.hits[..k]);
+            tracer.closest_hit_coherent(&self.rays, &mut self.hits[..k]);
         } else {
             self.occ.resize(k, false);
-            tracer.occluded(&self.rays, &mut self.occ[..k]);
+            tracer.occluded_coherent(&self.rays, &mut self.occ[..k]);
         }
         self.vis.clear();
         self.visw.clear();
@@ -1086,11 +1086,11 @@ pub fn trace_throughput(mesh: &Mesh, tracer: &dyn RayTracer, o: &BakeOptions, st
                     rays += k as u64;
                     if interreflect {
                         s.hits.resize(k, None);
-                        tracer.closest_hit(&s.rays, &mut s.hits[..k]);
+                        tracer.closest_hit_coherent(&s.rays, &mut s.hits[..k]);
                         blocked += s.hits[..k].iter().filter(|h| h.is_some()).count() as u64;
                     } else {
                         s.occ.resize(k, false);
-                        tracer.occluded(&s.rays, &mut s.occ[..k]);
+                        tracer.occluded_coherent(&s.rays, &mut s.occ[..k]);
                         blocked += s.occ[..k].iter().filter(|h| **h).count() as u64;
                     }
                 }

@@ -1,5 +1,6 @@
 //! The Embree backend: one device, one scene, one triangle geometry sharing our index order.
 use super::embree_sys as sys;
+use super::edges::{Incidence, NEAR_EDGE};
 use super::tri::ShearedRay;
 use super::{Hit, Ray, RayTracer, TraceMode};
 use crate::error::GeometryError;
@@ -14,6 +15,9 @@ pub(crate) struct EmbreeTracer {
     mode: TraceMode,
     /// Triangle corners (padded to 4 floats) in mesh order, for [`canonical_hit`].
     corners: Vec<[[f32; 4]; 3]>,
+    /// The mesh's triangles and their incidence, for hits exactly on an edge.
+    triangles: Vec<[u32; 3]>,
+    incidence: Incidence,
 }
 
 // SAFETY: an Embree device and a committed scene may be used from any thread, and queries
@@ -49,14 +53,23 @@ impl EmbreeTracer {
                 return Err(GeometryError::new("Embree: rtcNewDevice failed (unsupported CPU or out of memory)"));
             }
             sys::rtcSetDeviceErrorFunction(device, Some(on_error), std::ptr::null_mut());
-            // Build time: scene creation to commit (device start-up excluded, as in the C baseline).
-            let start = Instant::now();
+            // The shlight-side tables of canonical_hit (not part of build_seconds).
             let pad = |i: u32| {
                 let p = positions[i as usize];
                 [p[0], p[1], p[2], 0.0]
             };
             let corners = triangles.iter().map(|t| [pad(t[0]), pad(t[1]), pad(t[2])]).collect();
-            let mut t = EmbreeTracer { device, scene: std::ptr::null_mut(), build_seconds: 0.0, mode, corners };
+            let mut t = EmbreeTracer {
+                device,
+                scene: std::ptr::null_mut(),
+                build_seconds: 0.0,
+                mode,
+                corners,
+                triangles: triangles.to_vec(),
+                incidence: Incidence::new(positions, triangles),
+            };
+            // Build time: scene creation to commit (device start-up excluded, as in the C baseline).
+            let start = Instant::now();
             let scene = sys::rtcNewScene(device);
             if scene.is_null() {
                 return Err(last_error("rtcNewScene"));
@@ -146,11 +159,25 @@ impl EmbreeTracer {
     /// in about 1 of 1500 bake rays), which would make a bake depend on the mode. Embree's own
     /// `u`, `v` are kept only for a ray parallel to the triangle's plane (which Embree does not
     /// report as a hit).
+    ///
+    ///
+    /// A hit within [`NEAR_EDGE`] of an edge is settled by the rule of trace/edges.rs (the
+    /// lowest-index triangle around the corners that the watertight test accepts), since which of
+    /// the triangles there Embree reports depends on its traversal order.
     #[inline]
     fn canonical_hit(&self, ray: &Ray, triangle: u32, u: f32, v: f32, t: f32) -> Hit {
         let [a, b, c] = &self.corners[triangle as usize];
-        let (u, v) = ShearedRay::new(ray.origin, ray.dir).barycentrics(a, b, c).unwrap_or((u, v));
-        Hit { triangle, u, v, t }
+        match ShearedRay::new(ray.origin, ray.dir).barycentrics(a, b, c) {
+            Some((u, v)) => {
+                if u < NEAR_EDGE || v < NEAR_EDGE || 1.0 - u - v < NEAR_EDGE {
+                    if let Some(h) = self.incidence.settle(ray, &self.triangles[triangle as usize], &self.corners) {
+                        return h;
+                    }
+                }
+                Hit { triangle, u, v, t }
+            }
+            None => Hit { triangle, u, v, t },
+        }
     }
 
     fn occluded_single(&self, rays: &[Ray], out: &mut [bool]) {
@@ -287,6 +314,16 @@ impl RayTracer for EmbreeTracer {
 
     fn occluded(&self, rays: &[Ray], out: &mut [bool]) {
         assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
+        self.occluded_single(rays, out)
+    }
+
+    fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
+        self.closest_single(rays, out)
+    }
+
+    fn occluded_coherent(&self, rays: &[Ray], out: &mut [bool]) {
+        assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
         match self.mode {
             TraceMode::Single => self.occluded_single(rays, out),
             TraceMode::Packet4 => self.occluded_packets::<4>(rays, out),
@@ -299,7 +336,7 @@ impl RayTracer for EmbreeTracer {
         }
     }
 
-    fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+    fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
         match self.mode {
             TraceMode::Single => self.closest_single(rays, out),

@@ -6,6 +6,8 @@ use std::fmt;
 use std::str::FromStr;
 
 mod bvh;
+#[cfg(has_embree)]
+mod edges;
 mod node;
 #[cfg(has_embree)]
 mod embree;
@@ -71,9 +73,19 @@ pub trait RayTracer: Send + Sync {
     /// `out[i]` = the nearest hit of ray `i`, or None. Panics when `out.len() != rays.len()`.
     fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]);
 
-    /// How this tracer traces a batch (see [`TraceMode`]); every mode gives the same answers.
+    /// How this tracer traces a coherent batch (see [`TraceMode`]).
     fn trace_mode(&self) -> TraceMode {
         TraceMode::Single
+    }
+    /// [`RayTracer::occluded`] for a *coherent* batch (rays from one origin into one hemisphere,
+    /// e.g. one vertex's rays in a PRT bake), traced in the tracer's [`TraceMode`] (Embree:
+    /// packets of 8 by default). The plain methods always trace single rays.
+    fn occluded_coherent(&self, rays: &[Ray], out: &mut [bool]) {
+        self.occluded(rays, out)
+    }
+    /// [`RayTracer::closest_hit`] for a coherent batch, as [`RayTracer::occluded_coherent`].
+    fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        self.closest_hit(rays, out)
     }
 
     /// [`RayTracer::occluded`] over the rayon pool, in chunks of [`PAR_CHUNK`] rays.
@@ -153,14 +165,21 @@ impl FromStr for Backend {
     }
 }
 
-/// How a backend traces the rays of one `occluded`/`closest_hit` call. The answers are the same
-/// in every mode, bit for bit (the same triangle, `t`, `u` and `v`: Embree's packet and stream
-/// kernels run the same watertight triangle test per ray as its single-ray kernel; the tests
-/// compare them); only the speed differs.
+/// How a backend traces the rays of one `occluded_coherent`/`closest_hit_coherent` call (the
+/// plain `occluded`/`closest_hit` always trace single rays).
 ///
 /// A batch whose rays share an origin (one vertex's rays in a PRT bake) is the most coherent case
 /// there is: packets traverse the BVH once for several rays. The obvhs backend has no packet
 /// traversal and traces single rays in every mode.
+///
+/// On the PRT bake's rays every mode gives the single-ray answers bit for bit (tests/trace_modes.rs;
+/// the full bunny's 37 M bake rays: the same .prt bytes). That takes two rules of the Embree
+/// backend, since Embree's packet kernels find the same triangle and `t` but round `u`, `v`
+/// differently in the last bit, and may meet a different triangle at a shared edge: its hits'
+/// barycentrics are recomputed by shlight's watertight formula, and hits next to an edge or vertex
+/// are settled by one rule (trace/edges.rs). Rays aimed *exactly* at mesh vertices can still
+/// differ: Embree's packet kernels are not watertight there (a ray through a vertex can miss every
+/// triangle of its fan and hit one behind), which the bake's jittered directions do not meet.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum TraceMode {
     /// One ray at a time (`rtcOccluded1`/`rtcIntersect1`).
@@ -317,6 +336,13 @@ impl RayTracer for TwinResolved {
     }
     fn closest_hit(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         self.inner.closest_hit(rays, out);
+        self.twins.resolve_all(rays, out);
+    }
+    fn occluded_coherent(&self, rays: &[Ray], out: &mut [bool]) {
+        self.inner.occluded_coherent(rays, out)
+    }
+    fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        self.inner.closest_hit_coherent(rays, out);
         self.twins.resolve_all(rays, out);
     }
 }
