@@ -226,7 +226,7 @@ fn bad_inputs_fail_cleanly_and_write_nothing() {
     // Orders out of range, a missing input, an output that is not .shrm.
     for (args, want) in [
         (vec!["--brdf", "phong:s=8", "--view-lmax", "40"], "out of range"),
-        (vec!["--brdf", "phong:s=8", "--size", "1"], "--size 1"),
+        (vec!["--brdf", "phong:s=8", "--grid", "1"], "--grid 1"),
         (vec!["--brdf", "phong:s=8", "--epsilon", "2"], "--epsilon"),
     ] {
         let mut cmd = vec!["shrm", "build", s(&c)];

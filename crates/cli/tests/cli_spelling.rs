@@ -11,7 +11,8 @@ fn leaves(cmd: &clap::Command, path: String, out: &mut Vec<(String, clap::Comman
     if cmd.get_subcommands().next().is_none() {
         out.push((path.clone(), cmd.clone()));
     }
-    for s in cmd.get_subcommands() {
+    // clap's generated `help` subcommands are not commands of shlight.
+    for s in cmd.get_subcommands().filter(|s| s.get_name() != "help") {
         leaves(s, format!("{path} {}", s.get_name()), out);
     }
 }
@@ -204,4 +205,63 @@ fn render_view_presets_print_their_camera() {
     assert_eq!(both.status.code(), Some(2));
     assert!(stderr(&both).contains("--view") && stderr(&both).contains("--camera"), "{}", stderr(&both));
     assert!(!d.join("x.png").exists());
+}
+
+/// The example lines of a command's `--help` (after its "Example…:" header, up to the first
+/// blank line), with `\` continuations joined.
+fn example_lines(after_help: &str) -> Vec<String> {
+    let (mut out, mut cur, mut inside) = (Vec::new(), String::new(), false);
+    for line in after_help.lines() {
+        let t = line.trim();
+        if !inside {
+            inside = t.starts_with("Example");
+            continue;
+        }
+        if cur.is_empty() && !t.starts_with("shlight ") {
+            if t.is_empty() {
+                break;
+            }
+            continue;
+        }
+        if !cur.is_empty() {
+            cur.push(' ');
+        }
+        cur.push_str(t.trim_end_matches('\\').trim());
+        if !t.ends_with('\\') {
+            out.push(std::mem::take(&mut cur));
+        }
+    }
+    out
+}
+
+/// Each command's help starts with an example that runs as written from the repository root:
+/// its lines up to the first that runs the command itself (the lines before make its inputs),
+/// run by `sh` in a fresh folder holding the repository's `data/` (so outputs land there).
+/// `demo` (a minute) and `ibl` (seconds per mip) are left to their own tests.
+#[test]
+fn every_first_example_runs_from_the_repository_root() {
+    let root = std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).canonicalize().unwrap();
+    let bin_dir = std::path::Path::new(env!("CARGO_BIN_EXE_shlight")).parent().unwrap().to_path_buf();
+    let path = format!("{}:{}", bin_dir.display(), std::env::var("PATH").unwrap_or_default());
+    let base = tmpdir("examples");
+    let mut ran = 0;
+    for (i, (cmd_path, cmd)) in all_leaves().into_iter().enumerate() {
+        if cmd_path == "shlight demo" || cmd_path == "shlight ibl" {
+            continue;
+        }
+        let help = cmd.get_after_help().map(|h| h.to_string()).unwrap_or_default();
+        let lines = example_lines(&help);
+        let Some(k) = lines.iter().position(|l| l.starts_with(&format!("{cmd_path} "))) else {
+            panic!("{cmd_path}: no example runs it ({lines:?})");
+        };
+        let dir = base.join(format!("{i}"));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::os::unix::fs::symlink(root.join("data"), dir.join("data")).unwrap();
+        for line in &lines[..=k] {
+            let o = std::process::Command::new("sh").arg("-c").arg(line).current_dir(&dir).env("PATH", &path).output().unwrap();
+            assert!(o.status.success(), "{cmd_path}: `{line}` failed: {}", String::from_utf8_lossy(&o.stderr));
+        }
+        ran += 1;
+    }
+    assert!(ran >= 20, "only {ran} commands checked");
 }

@@ -196,7 +196,7 @@ fn bad_input_fails_cleanly_and_writes_nothing() {
     let o = shlight(&["view", &mesh, "--light", &probe, "--mode", "bogus"]);
     assert_eq!(o.status.code(), Some(2));
     let o = shlight(&["view", "--help"]);
-    assert!(stdout(&o).contains("Examples:"));
+    assert!(stdout(&o).contains("Examples (from the repository root):"));
     // An export over a file is refused.
     let file = dir.join("afile");
     std::fs::write(&file, b"x").unwrap();

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 const MAX_DIRECTIONS_FILE_BYTES: u64 = 256 << 20;
 
 #[derive(clap::Args)]
-#[command(after_help = "Example:\n  shlight basis --lmax 2 --dir 0,1,0 --dir=-1,0,0.5\n  shlight basis --lmax 8 --dirs dirs.txt -o values.json")]
+#[command(after_help = "Examples (from the repository root):\n  shlight basis --lmax 2 --dir 0,1,0 --dir=-1,0,0.5\n  shlight basis --lmax 8 --dirs dirs.txt -o values.json")]
 pub struct Args {
     /// Highest degree l.
     #[arg(long)]

@@ -14,7 +14,10 @@ use std::path::PathBuf;
 /// the heat map of the relative error (viridis from 0 to --range, clamped above, with a colour
 /// bar; ignored pixels dark grey).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode unshadowed --size 64 -o un.exr\n  \
+    shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode shadowed --size 64 --coverage cov.png -o sh.exr\n  \
+    shlight compare un.exr sh.exr --mask cov.png -o diff.png\n  \
     shlight compare shadowed.exr reference.exr -o diff.png\n  \
     shlight compare ir.pfm ref.pfm --mask coverage.png --range 0.05 -o diff.png\n  \
     shlight compare a.hdr b.hdr --mask all\n\n\

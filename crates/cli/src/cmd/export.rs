@@ -30,7 +30,7 @@ probe is exported as it is. But three.js samples an equirectangular (lat-long) i
 centre column toward +x, while shlight's lat-long has its centre column toward -z: a lat-long
 shown as a three.js background appears turned by -90 degrees about +y against the probe (a light
 at shlight's direction d appears at R_y(-90 deg) d). To line the probe up with such a background,
-export the output of `shlight rotate --coeffs grace.json --axis-angle 0,1,0,-90 -o turned.json`.
+export the output of `shlight rotate grace.json --rotate axis-angle:0,1,0,-90 -o turned.json`.
 Unity is left-handed: --unity-import names how the scene's glTF was imported (UniGLTF flips z,
 UnityGLTF and VGltf flip x; the two differ by a 180 degree turn about y).")]
 pub struct Args {

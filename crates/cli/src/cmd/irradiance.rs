@@ -22,8 +22,8 @@ use std::path::{Path, PathBuf};
 /// under the extra key "quadratic_form", the 4×4 matrix M of E(n) = nᵀ M n with n = (x, y, z, 1)
 /// for each channel (Ramamoorthi & Hanrahan 2001, eq. 12; bands 0..2 only).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
-    shlight irradiance grace_probe.hdr -o grace_irr.json\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight irradiance data/probes/grace_probe.hdr -o grace_irr.json\n  \
     shlight irradiance env.json --lmax 4 -o irr4.json\n  \
     shlight irradiance grace_probe.hdr --to latlong --size 256x128 -o grace_irr.hdr\n  \
     shlight irradiance grace_probe.hdr --to latlong --size 256x128 --exposure -3 --tone-map aces -o grace_irr.png\n  \

@@ -29,8 +29,9 @@ enum Action {
 /// is radiance, like a projected map, so `shlight irradiance` turns it into irradiance.
 /// Colours have one value per channel, or one value for all. Angles are in degrees.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
-    shlight light add env.json --directional 0.3,1,0.2,5,4.5,4 -o lit.json\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight light add --lmax 4 --directional 0.3,1,0.2,5,4.5,4 -o sun.json\n  \
+    shlight light add sun.json --directional 0.3,1,0.2,5,4.5,4 -o lit.json\n  \
     shlight light add --lmax 4 --hemisphere 0.6,0.7,1.0,0.2,0.15,0.1 --sphere 0,10,-5,1,200,190,180 -o sky.json\n  \
     shlight light add --lmax 8 --cone 0,1,0,10,20,3,3,3 -o spot.json\n\n\
 Option formats (C = one value per channel, or one value for all):\n  \

@@ -29,7 +29,7 @@ enum Action {
 /// fans; takes normals from the file or else angle-weighted ones; takes albedo from vertex colours
 /// or material base colours. glTF: every mesh of the default scene, with node transforms.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  shlight mesh info bunny.ply\n  shlight mesh info model.glb --weld --backend obvhs -o info.json")]
+#[command(after_help = "Examples (from the repository root):\n  shlight mesh info data/meshes/bun_zipper_res4.ply\n  shlight mesh info model.glb --weld --backend obvhs -o info.json")]
 pub struct InfoArgs {
     /// Mesh file (.obj, .ply, .gltf, .glb; other names are recognized by content).
     file: PathBuf,
@@ -47,7 +47,7 @@ pub struct InfoArgs {
 /// Convert a mesh to OBJ, binary PLY or GLB (by the output's extension). Positions, normals,
 /// triangles and albedo carry over (PLY stores albedo as 8-bit colour); the loader's repairs apply.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  shlight mesh convert bunny.ply -o bunny.glb\n  shlight mesh convert scene.gltf --weld -o scene.ply")]
+#[command(after_help = "Examples (from the repository root):\n  shlight mesh convert data/meshes/bun_zipper_res4.ply -o bunny.glb\n  shlight mesh convert scene.gltf --weld -o scene.ply")]
 pub struct ConvertArgs {
     /// Input mesh file.
     input: PathBuf,

@@ -90,7 +90,7 @@ pub fn apply_window(coeffs: ShCoeffs, spec: Option<&str>) -> Result<(ShCoeffs, O
 /// Every texel is weighted by its exact solid angle (docs/formats.md). Runs on all cores
 /// (RAYON_NUM_THREADS to limit); the result does not depend on the thread count.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  shlight project data/probes/grace_probe.hdr --lmax 2 -o grace.json\n  \
+#[command(after_help = "Examples (from the repository root):\n  shlight project data/probes/grace_probe.hdr --lmax 2 -o grace.json\n  \
 shlight project env.exr --layout latlong --lmax 8 --rotate axis-angle:0,1,0,90 --window hanning -o env.json\n  \
 shlight project --faces sky_{face}.hdr --lmax 4 -o sky.json\n  \
 shlight project ball.png --layout mirrorball --lmax 2 --sanitize -o ball.json")]

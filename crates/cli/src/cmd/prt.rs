@@ -46,7 +46,8 @@ enum Action {
 /// Glossy: M_ij = ∫ y_i V y_j ds (with interreflected mode, plus the hit points' diffuse exit
 /// radiance). The same inputs and seed give the same file on any thread count.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight prt bake data/meshes/bun_zipper_res4.ply --mode shadowed --samples 64 -o bunny.prt\n  \
     shlight prt bake bunny.ply --mode shadowed --samples 1024 -o bunny.prt\n  \
     shlight prt bake bunny.ply --mode interreflected --bounces 3 --albedo 0.8,0.7,0.6 -o bunny.prt --glb bunny_prt.glb\n  \
     shlight prt bake dragon.ply --mode shadowed --glossy --lmax 4 --samples 256 -o dragon.prt\n  \
@@ -109,7 +110,9 @@ pub struct BakeArgs {
 /// of exponent --phong about the reflected view direction R = 2(N·V)N − V, e = Σ c_l (M L)_lm
 /// y_lm(R); V points from the surface toward a distant viewer.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight prt bake data/meshes/bun_zipper_res4.ply -o bunny.prt\n  \
+    shlight project data/probes/grace_probe.hdr --lmax 4 -o grace.json\n  \
     shlight prt relight bunny.prt grace.json -o bunny.npy\n  \
     shlight prt relight bunny.prt grace.json --rotate axis-angle:0,1,0,90 --mesh bunny.ply -o lit.ply\n  \
     shlight prt relight dragon.prt grace.json --view 0,0,1 --phong 16 --mesh dragon.ply -o glossy.glb\n\n\
@@ -145,7 +148,9 @@ pub struct RelightArgs {
 /// Clustered PCA of the glossy matrices (Sloan et al. 2003): report the reconstruction error per
 /// cluster count and PCA vector count, and optionally write one model as .cpca.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight prt bake data/meshes/bun_zipper_res4.ply --glossy --samples 64 -o glossy.prt\n  \
+    shlight prt compress glossy.prt --clusters 8 --pca 4 -o glossy.cpca\n  \
     shlight prt compress dragon.prt --clusters 16,64,256 --pca 0,4,8,16      (report only)\n  \
     shlight prt compress dragon.prt --clusters 64 --pca 8 -o dragon.cpca\n\n\
 The report (JSON on stdout, a table on stderr) gives, for each pair, the relative squared\n\
@@ -174,7 +179,8 @@ pub struct CompressArgs {
 /// --cpca its compressed glossy transfer (`_SH_CPCA_*` attributes and the cluster matrices; see
 /// docs/formats.md). `shlight view` opens such a GLB.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  shlight prt export bunny.prt --mesh bunny.ply -o bunny_prt.glb\n  \
+#[command(after_help = "Examples (from the repository root):\n  shlight prt bake data/meshes/bun_zipper_res4.ply -o bunny.prt\n  \
+    shlight prt export bunny.prt --mesh data/meshes/bun_zipper_res4.ply -o bunny_prt.glb\n  \
     shlight prt compress bunny.prt --clusters 32 --pca 6 -o bunny.cpca\n  \
     shlight prt export bunny.prt --mesh bunny.ply --cpca bunny.cpca -o bunny_prt.glb")]
 pub struct ExportArgs {
@@ -193,7 +199,7 @@ pub struct ExportArgs {
 
 /// Print a .prt file's header as JSON.
 #[derive(clap::Args)]
-#[command(after_help = "Example:\n  shlight prt info bunny.prt")]
+#[command(after_help = "Example (from the repository root):\n  shlight prt bake data/meshes/bun_zipper_res4.ply -o bunny.prt\n  shlight prt info bunny.prt")]
 pub struct InfoArgs {
     prt: PathBuf,
 }

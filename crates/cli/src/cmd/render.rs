@@ -179,7 +179,9 @@ impl From<BackgroundKind> for job::Background {
 /// PNG output is exposed so the light's mean radiance maps to 0.4 (the same for every mode, so
 /// renders compare) unless --exposure is given; .hdr/.exr/.pfm output is linear radiance.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight render data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --mode shadowed --size 128 -o bunny.png\n  \
+    shlight render data/meshes/armadillo_50k.obj --light data/probes/grace_probe.hdr --mode irradiance --view back -o armadillo.png\n  \
     shlight render bunny.ply --light grace_probe.hdr --mode shadowed -o bunny.png\n  \
     shlight render bunny.ply --light grace_probe.hdr --mode interreflected --bounces 3 --albedo 0.8 -o ir.exr\n  \
     shlight render bunny.ply --light grace_probe.hdr --mode reference --spp 256 --bounces 2 -o ref.exr\n  \

@@ -21,7 +21,8 @@ use std::path::{Path, PathBuf};
 /// maps to 0.4 (every figure of one environment gets the same exposure) unless --exposure is
 /// given; .hdr/.exr/.pfm output is linear radiance.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight render-sphere data/probes/probulator_grace_latlong.hdr --what diff --size 64 -o diff.png\n  \
     shlight render-sphere grace_probe.hdr --what diffuse-reference --size 256 -o ref.png\n  \
     shlight render-sphere grace_probe.hdr --what diff --lmax 2 -o diff.png\n  \
     shlight render-sphere env.json --what mirror --lmax 4 --window hanning -o mirror.png\n  \

@@ -8,7 +8,8 @@ use std::path::PathBuf;
 /// Rotate a coefficient file: the result describes g(s) = f(Rᵀ s), the environment turned by R
 /// (a light at direction d moves to R d). Angles are in degrees.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight project data/probes/grace_probe.hdr --lmax 4 -o grace.json\n  \
     shlight rotate grace.json --rotate axis-angle:0,1,0,90 -o turned.json\n  \
     shlight rotate grace.json --rotate euler-zyz:30,45,0\n  \
     shlight rotate grace.json --rotate matrix:-1,0,0,0,1,0,0,0,-1 -o back.json\n\n\

@@ -49,7 +49,8 @@ enum Sub {
 /// coefficients, per direction (see --epsilon); they are printed with the estimates, and the
 /// time of every step is printed at the end (the steps add up to the total).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight shrm build data/probes/probulator_grace_latlong.hdr --brdf phong:s=32 -o grace_phong32.shrm\n  \
     shlight shrm build grace_probe.hdr --brdf phong:s=32 -o grace_phong32.shrm\n  \
     shlight shrm build env.json --brdf ggx:alpha=0.3,f0=0.04 --lmax 16 --view-lmax 3 --grid 64 -o ggx.shrm\n  \
     shlight shrm build grace_probe.hdr --brdf phong:s=8 --grid 16 --reference --reference-env 64 -o ref.shrm")]
@@ -109,7 +110,7 @@ struct BuildArgs {
 /// Evaluate a reflection map at (normal, view) pairs; prints JSON. With --brute-force MAP, also
 /// the brute-force value of the same BRDF under that map, and the relative difference.
 #[derive(clap::Args)]
-#[command(after_help = "Example:\n  shlight shrm eval ggx.shrm --normal 0,0,1 --view 0.3,0,1 --normal 0,1,0 --view 0,1,1")]
+#[command(after_help = "Example (from the repository root):\n  shlight shrm build data/probes/probulator_grace_latlong.hdr --brdf ggx:alpha=0.3 -o ggx.shrm\n  shlight shrm eval ggx.shrm --normal 0,0,1 --view 0.3,0,1 --normal 0,1,0 --view 0,1,1")]
 struct EvalArgs {
     /// The .shrm file.
     shrm: PathBuf,
@@ -135,7 +136,9 @@ struct EvalArgs {
 /// With --mesh, a mesh instead (the default camera of `shlight render`: from +z, 30° field of
 /// view; unshadowed, like `shlight render --mode shrm`), with the same reference.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight shrm build data/probes/probulator_grace_latlong.hdr --brdf phong:s=32 -o grace_phong32.shrm\n  \
+    shlight shrm render-sphere grace_phong32.shrm --map data/probes/probulator_grace_latlong.hdr --what panel --size 48 --env-size 32 -o panel.png\n  \
     shlight shrm render-sphere grace_phong32.shrm -o sphere.png\n  \
     shlight shrm render-sphere grace_phong32.shrm --map grace_probe.hdr --what panel -o panel.png\n  \
     shlight shrm render-sphere grace_phong32.shrm --mesh bunny.ply --map grace_probe.hdr --what panel -o bunny.png\n\n\
@@ -188,7 +191,9 @@ struct SphereArgs {
 /// B_pq at its direction in that direction's (α, β) frame (docs/formats.md); maps with q ≠ 0 are
 /// signed, so prefer .exr or .pfm (.hdr and .png clip negative values, with a warning).
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight shrm build data/probes/probulator_grace_latlong.hdr --brdf phong:s=8 -o phong8.shrm\n  \
+    shlight shrm export-cubemaps phong8.shrm --size 16 -o 'phong8_{coef}_{face}.exr'\n  \
     shlight shrm export-cubemaps ggx.shrm -o 'ggx_{coef}_{face}.exr'\n  \
     shlight shrm export-cubemaps ggx.shrm --to vcross --size 64 -o 'ggx_{coef}.pfm'\n\n\
 {coef} becomes pPqQ (e.g. p2q-1, index p(p+1)+q); {face} (faces layout) px nx py ny pz nz.")]

@@ -45,7 +45,8 @@ const BACKGROUND_SIZE: (usize, usize) = (1024, 512);
 /// With --export DIR, writes the same viewer as a static folder (index.html, viewer.js,
 /// worker.js, scene.json, scene.bin) that opens from any static web server.
 #[derive(clap::Args)]
-#[command(after_help = "Examples:\n  \
+#[command(after_help = "Examples (from the repository root):\n  \
+    shlight view data/meshes/bun_zipper_res4.ply --light data/probes/grace_probe.hdr --no-glossy --no-shrm --export bunny-viewer\n  \
     shlight view data/meshes/bun_zipper_res2.ply --light data/probes/grace_probe.hdr --open\n  \
     shlight view bunny.prt --mesh bunny.ply --light grace.json --port 8080\n  \
     shlight view bunny_prt.glb --light data/probes/rnl_probe.hdr --mode glossy\n  \
