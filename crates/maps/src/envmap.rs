@@ -621,32 +621,45 @@ pub(crate) fn has_avx2_fma() -> bool {
     *HAS.get_or_init(|| std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma"))
 }
 
-/// The series solid angle and direction of every texel of an angular-map row (texels outside
-/// the disc or cut by the rim get values their caller replaces).
+/// The series solid angle and direction of every texel `x ≥ from` of an angular-map row (texels
+/// outside the disc or cut by the rim get values their caller replaces; those left of `from`
+/// are not written).
 #[inline(always)]
-fn angular_row_series<const FMA: bool>(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
+#[allow(clippy::too_many_arguments)]
+fn angular_row_series<const FMA: bool>(
+    row: &AngularRow,
+    u_edge0: f64,
+    du: f64,
+    half: f64,
+    v: f64,
+    from: usize,
+    weights: &mut [f64],
+    dirs: &mut [[f64; 3]],
+) {
     let series = AngularDirSeries::get();
     let w = weights.len();
-    // F at the w + 1 column edges, then differences (the cancellation costs ~eps/h relative,
-    // as the per-term differences of the moments did).
+    // F at the column edges from..=w, then differences (the cancellation costs ~eps/h
+    // relative, as the per-term differences of the moments did).
     // A plain indexed loop (not an iterator's collect, which is a separate function compiled
     // without this function's AVX2/FMA): the edges' Horner chains vectorize.
-    let mut edges = vec![0.0; w + 1];
+    let mut edges = vec![0.0; w + 1 - from];
     for (k, e) in edges.iter_mut().enumerate() {
-        *e = row.antiderivative::<FMA>(u_edge0 + k as f64 * du);
+        *e = row.antiderivative::<FMA>(u_edge0 + (from + k) as f64 * du);
     }
-    for (wo, e) in weights.iter_mut().zip(edges.windows(2)) {
+    for (wo, e) in weights[from..].iter_mut().zip(edges.windows(2)) {
         *wo = e[1] - e[0];
     }
     // Directions: column w−1−x has −u (exactly) and the same series values; evaluate the right
     // half (and the middle column of an odd width) and mirror.
-    let right = w / 2;
+    let right = (w / 2).max(from);
     for (x, d) in dirs.iter_mut().enumerate().skip(right) {
         *d = series.dir::<FMA>((x as f64 + 0.5 - half) / half, v);
     }
     for x in right..w {
-        let d = dirs[x];
-        dirs[w - 1 - x] = [-d[0], d[1], d[2]];
+        if w - 1 - x >= from {
+            let d = dirs[x];
+            dirs[w - 1 - x] = [-d[0], d[1], d[2]];
+        }
     }
 }
 
@@ -654,8 +667,18 @@ fn angular_row_series<const FMA: bool>(row: &AngularRow, u_edge0: f64, du: f64, 
 /// a time).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn angular_row_series_avx2(row: &AngularRow, u_edge0: f64, du: f64, half: f64, v: f64, weights: &mut [f64], dirs: &mut [[f64; 3]]) {
-    angular_row_series::<true>(row, u_edge0, du, half, v, weights, dirs)
+#[allow(clippy::too_many_arguments)]
+unsafe fn angular_row_series_avx2(
+    row: &AngularRow,
+    u_edge0: f64,
+    du: f64,
+    half: f64,
+    v: f64,
+    from: usize,
+    weights: &mut [f64],
+    dirs: &mut [[f64; 3]],
+) {
+    angular_row_series::<true>(row, u_edge0, du, half, v, from, weights, dirs)
 }
 
 /// The columns of row `i` of a `w×w` disc map that may be slivers ([`disc_sliver`]): those
@@ -696,6 +719,12 @@ fn sliver_candidates(w: usize, i: usize) -> Vec<std::ops::RangeInclusive<usize>>
 /// near the rim ([`sliver_candidates`]); directions come from [`AngularDirSeries`] (angular) or
 /// `(u s, v s, 1 − 2ρ)`, `s = 2√(1−ρ)` (mirror ball).
 pub(crate) fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [[f64; 3]], weights: &mut [f64]) {
+    disc_row_geometry_from(layout, w, y, 0, dirs, weights)
+}
+
+/// [`disc_row_geometry`] for the columns `x ≥ from` only (the others are not written): the
+/// right half of a row, whose left half is its mirror image (`project_symmetric`).
+pub(crate) fn disc_row_geometry_from(layout: Layout, w: usize, y: usize, from: usize, dirs: &mut [[f64; 3]], weights: &mut [f64]) {
     let half = w as f64 / 2.0;
     let (u_edge0, _, v0, v1) = sa::disc_texel_rect(w, y, 0);
     let du = 2.0 / w as f64;
@@ -708,14 +737,14 @@ pub(crate) fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [
         #[cfg(target_arch = "x86_64")]
         if has_avx2_fma() {
             // SAFETY: the CPU has AVX2 and FMA (checked at run time).
-            unsafe { angular_row_series_avx2(&row, u_edge0, du, half, v, weights, dirs) };
+            unsafe { angular_row_series_avx2(&row, u_edge0, du, half, v, from, weights, dirs) };
         } else {
-            angular_row_series::<false>(&row, u_edge0, du, half, v, weights, dirs);
+            angular_row_series::<false>(&row, u_edge0, du, half, v, from, weights, dirs);
         }
         #[cfg(not(target_arch = "x86_64"))]
-        angular_row_series::<false>(&row, u_edge0, du, half, v, weights, dirs);
+        angular_row_series::<false>(&row, u_edge0, du, half, v, from, weights, dirs);
     } else {
-        for (x, (wo, d)) in weights.iter_mut().zip(dirs.iter_mut()).enumerate() {
+        for (x, (wo, d)) in weights.iter_mut().zip(dirs.iter_mut()).enumerate().skip(from) {
             let u0 = u_edge0 + x as f64 * du;
             *wo = 4.0 * ((u0 + du) - u0) * (v1 - v0);
             let u = (x as f64 + 0.5 - half) / half;
@@ -724,7 +753,7 @@ pub(crate) fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [
             *d = [u * s, v * s, 1.0 - 2.0 * r2];
         }
     }
-    for x in 0..w {
+    for x in from..w {
         if !disc_member(w, y, x) {
             weights[x] = 0.0;
             dirs[x] = [0.0, 0.0, 1.0];
@@ -741,11 +770,12 @@ pub(crate) fn disc_row_geometry(layout: Layout, w: usize, y: usize, dirs: &mut [
     for i in lo..=hi {
         for range in sliver_candidates(w, i) {
             for j in range {
-                if !disc_sliver(w, i, j) {
+                // Receivers are within REACH columns of their donors.
+                if j + REACH < from || !disc_sliver(w, i, j) {
                     continue;
                 }
                 let (ri, rj) = disc_receiver(w, i, j);
-                if ri == y {
+                if ri == y && rj >= from {
                     weights[rj] += disc_area(layout, w, i, j);
                 }
             }
@@ -853,8 +883,8 @@ mod tests {
                 let row = AngularRow::new(v0, v1);
                 let (mut wa, mut da) = (vec![0.0; w], vec![[0.0; 3]; w]);
                 let (mut wb, mut db) = (vec![0.0; w], vec![[0.0; 3]; w]);
-                angular_row_series::<false>(&row, u_edge0, du, half, v, &mut wa, &mut da);
-                angular_row_series::<true>(&row, u_edge0, du, half, v, &mut wb, &mut db);
+                angular_row_series::<false>(&row, u_edge0, du, half, v, 0, &mut wa, &mut da);
+                angular_row_series::<true>(&row, u_edge0, du, half, v, 0, &mut wb, &mut db);
                 for x in 0..w {
                     if disc_member(w, y, x) {
                         // The edge differences cancel to ~eps/h relative, more where the

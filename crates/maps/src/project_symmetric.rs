@@ -26,15 +26,16 @@
 //! reflection `M = −Q` is `D(Q) P S` with `P = (−1)^l`, since `y_l(−c) = (−1)^l y_l(c)`),
 //! and a `--rotate R` is folded into `M` as `R M`.
 //!
-//! **Vectorized sums.** A table row holds each texel's value three times (one per channel),
-//! so that `Σ_x L(x)·g_i(x)` is a lane-wise multiply-add of the image row's RGB floats (as
-//! f64) with the table, 12 lanes (4 texels × 3 channels) at a time, four functions per pass
-//! ([`span_dots`]). Everything is in f64: the result equals the texel-by-texel sum to
-//! rounding (the cube and disc layouts are not the place where f32 tables' 1e-8 would do).
+//! **Vectorized sums.** A span of an image row is loaded as f64 in planes of 4 texels per
+//! channel (`[chunk][channel][4]`), so that `Σ_x L_c(x)·g_i(x)` is a lane-wise multiply-add
+//! of 4 texels at a time for each channel, four functions per pass ([`span_dots`]).
+//! Everything is in f64: the result equals the texel-by-texel sum to rounding (f32 tables
+//! would cost ~1e-8 of the largest coefficient, more than the 1e-9 the per-texel path is
+//! tested to).
 //!
 //! Work is split into fixed blocks of canonical rows (independent of the thread count), summed
 //! in order: bit-for-bit the same result on any number of threads.
-use crate::envmap::{cube_centre, cube_row_weights, disc_row_geometry};
+use crate::envmap::{cube_centre, cube_row_weights, disc_row_geometry_from};
 use crate::layout::{CubeFace, Layout, HCROSS_SLOTS, VCROSS_SLOTS};
 use crate::project::{Mat3, ProjectOptions};
 use crate::EnvMap;
@@ -42,15 +43,16 @@ use rayon::prelude::*;
 use shlight_sh::rotation::ShRotation;
 use shlight_sh::{eval_basis, eval_basis_batch_serial, num_coeffs};
 
-/// Texels per table span: the two tables of a span (`n_coeffs × 3·SPAN` f64 each) stay in L1
-/// at low lmax.
-const SPAN: usize = 64;
-/// f64 lanes per step of the sums: 4 texels × 3 channels (three AVX2 registers).
-const LANES: usize = 12;
-/// Floats of one table row (a multiple of `LANES`).
-const STRIDE: usize = 3 * SPAN;
-/// Functions per pass of [`span_dots`]: 4 × 3 accumulator registers + 3 of the row = 15 of the
-/// 16 AVX2 registers.
+/// The most texels per table span (and the table's size, `n_coeffs × span` f64, at most
+/// `TABLE_BYTES`): the tables and the four folded rows stay in L2.
+const MAX_SPAN: usize = 1024;
+const TABLE_BYTES: usize = 128 << 10;
+/// Texels per step of the sums (one AVX2 register of f64 per channel).
+const TEX: usize = 4;
+/// f64 lanes per step: `TEX` texels × 3 channels, `[channel][texel]`.
+const LANES: usize = 3 * TEX;
+/// Functions per pass of [`span_dots`]: 4 × 3 accumulator registers = 12 of the 16 AVX2
+/// registers (the rows and the table are memory operands).
 const QB: usize = 4;
 
 /// One image region with the canonical geometry: texel `(x, b)` of the canonical square is
@@ -145,19 +147,22 @@ fn parities(lmax: usize, axis: usize) -> Option<Vec<f64>> {
     eps.iter().all(|e| (e.abs() - 1.0).abs() < 1e-9).then(|| eps.iter().map(|e| e.signum()).collect())
 }
 
-/// `acc[q][l] += Σ_c row[c·LANES + l] · tab[q·STRIDE + c·LANES + l]` over `chunks` chunks, for
-/// every function `q` (a multiple of `QB` of them), `QB` functions per pass over the row.
+/// `acc[q][TEX·ch + l] += Σ_c rows[cls[q]][c·LANES + TEX·ch + l] · tab[q·stride + TEX·c + l]`
+/// over `chunks` chunks of `TEX` texels, for every function `q` (a multiple of `QB` of them):
+/// function `q` takes the folded row of its parity class `cls[q]` (rows `stride·3` apart).
 #[inline(always)]
-fn span_dots_impl<const FMA: bool>(row: &[f64], tab: &[f64], chunks: usize, acc: &mut [[f64; LANES]]) {
-    let row = &row[..chunks * LANES];
+fn span_dots_impl<const FMA: bool>(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
     for (blk, acc_blk) in acc.chunks_exact_mut(QB).enumerate() {
         let mut a = [[0.0f64; LANES]; QB];
-        let tabs: [&[f64]; QB] = std::array::from_fn(|qi| &tab[(blk * QB + qi) * STRIDE..][..chunks * LANES]);
-        for (c, r) in row.chunks_exact(LANES).enumerate() {
+        let tabs: [&[f64]; QB] = std::array::from_fn(|qi| &tab[(blk * QB + qi) * stride..][..chunks * TEX]);
+        let rs: [&[f64]; QB] = std::array::from_fn(|qi| &rows[cls[blk * QB + qi] * 3 * stride..][..chunks * LANES]);
+        for c in 0..chunks {
             for qi in 0..QB {
-                let t = &tabs[qi][c * LANES..(c + 1) * LANES];
+                let t = &tabs[qi][c * TEX..(c + 1) * TEX];
+                let r = &rs[qi][c * LANES..(c + 1) * LANES];
                 for l in 0..LANES {
-                    a[qi][l] = if FMA { r[l].mul_add(t[l], a[qi][l]) } else { a[qi][l] + r[l] * t[l] };
+                    let tl = t[l % TEX];
+                    a[qi][l] = if FMA { r[l].mul_add(tl, a[qi][l]) } else { a[qi][l] + r[l] * tl };
                 }
             }
         }
@@ -171,25 +176,26 @@ fn span_dots_impl<const FMA: bool>(row: &[f64], tab: &[f64], chunks: usize, acc:
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn span_dots_avx2(row: &[f64], tab: &[f64], chunks: usize, acc: &mut [[f64; LANES]]) {
-    span_dots_impl::<true>(row, tab, chunks, acc)
+unsafe fn span_dots_avx2(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
+    span_dots_impl::<true>(rows, cls, tab, stride, chunks, acc)
 }
 
 #[inline]
-fn span_dots(fma: bool, row: &[f64], tab: &[f64], chunks: usize, acc: &mut [[f64; LANES]]) {
+fn span_dots(fma: bool, rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
     #[cfg(target_arch = "x86_64")]
     if fma {
         // SAFETY: `fma` is true only where the CPU has AVX2 and FMA (checked at run time).
-        return unsafe { span_dots_avx2(row, tab, chunks, acc) };
+        return unsafe { span_dots_avx2(rows, cls, tab, stride, chunks, acc) };
     }
     let _ = fma;
-    span_dots_impl::<false>(row, tab, chunks, acc)
+    span_dots_impl::<false>(rows, cls, tab, stride, chunks, acc)
 }
 
-/// The canonical row `b`: weights of all `n` columns, directions of the right half `x ≥ n/2`.
+/// The canonical row `b`: weights and directions of the right half `x ≥ n/2` (a cube row's
+/// weights of all `n` columns).
 fn canonical_row(layout: Layout, n: usize, b: usize, dirs: &mut [[f64; 3]], wts: &mut [f64]) {
     match layout {
-        Layout::Angular | Layout::MirrorBall => disc_row_geometry(layout, n, b, dirs, wts),
+        Layout::Angular | Layout::MirrorBall => disc_row_geometry_from(layout, n, b, n / 2, dirs, wts),
         _ => {
             cube_row_weights(n, b, wts);
             let t = cube_centre(n, b);
@@ -202,16 +208,39 @@ fn canonical_row(layout: Layout, n: usize, b: usize, dirs: &mut [[f64; 3]], wts:
     }
 }
 
-/// Copy `3·len` floats into `buf` as f64, zero up to the end of the last `LANES` chunk; the chunks.
+/// Load the RGB floats of `src.len() / 3` texels into `buf` as f64 planes, `[chunk][channel]
+/// [TEX]`, from texel `off` on (in reverse order when `reversed`: the last texel of `src` first);
+/// every other texel of the `chunks` chunks is 0.
 #[inline]
-fn load_row(src: &[f32], buf: &mut [f64]) -> usize {
-    let k = src.len();
-    let chunks = k.div_ceil(LANES);
-    for (b, s) in buf.iter_mut().zip(src) {
-        *b = *s as f64;
+fn load_planes(src: &[f32], reversed: bool, off: usize, chunks: usize, buf: &mut [f64]) {
+    let buf = &mut buf[..chunks * LANES];
+    buf.fill(0.0);
+    let len = src.len() / 3;
+    for (m, px) in src.chunks_exact(3).enumerate() {
+        let j = off + if reversed { len - 1 - m } else { m };
+        let base = (j / TEX) * LANES + j % TEX;
+        for ch in 0..3 {
+            buf[base + TEX * ch] = px[ch] as f64;
+        }
     }
-    buf[k..chunks * LANES].fill(0.0);
-    chunks
+}
+
+/// Fold four rows `(a, b, c, d)` = (right top, mirrored left top, right bottom, mirrored left
+/// bottom) in place into the sums of the four parity classes `ε_x, ε_y = ±1`:
+/// class `(ε_x < 0) + 2 (ε_y < 0)` is `a + ε_x b + ε_y c + ε_x ε_y d`.
+#[inline]
+fn fold4(f: &mut [f64], stride3: usize, n: usize) {
+    let (a, rest) = f.split_at_mut(stride3);
+    let (b, rest) = rest.split_at_mut(stride3);
+    let (c, d) = rest.split_at_mut(stride3);
+    for k in 0..n {
+        let (s1, d1) = (a[k] + b[k], a[k] - b[k]);
+        let (s2, d2) = (c[k] + d[k], c[k] - d[k]);
+        a[k] = s1 + s2;
+        b[k] = d1 + d2;
+        c[k] = s1 - s2;
+        d[k] = d1 - d2;
+    }
 }
 
 /// The projection of a cube or disc map (see the module documentation), or `None` for a layout
@@ -237,69 +266,70 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
     let blocks: Vec<(usize, usize)> = (0..n_top).step_by(per).map(|b0| (b0, (b0 + per).min(n_top))).collect();
     let total_rows = crate::project::progress_total(map);
     let n_inst = inst.len();
-    // Per block: for each instance and half (0: top rows b, 1: mirrored rows n−1−b) the sums
-    // `[i][c]` in the canonical frame.
+    // The span: tables of at most TABLE_BYTES, at most the right half.
+    let span = (TABLE_BYTES / (8 * npad)).clamp(TEX, MAX_SPAN).min(n.div_ceil(2).next_multiple_of(TEX)) / TEX * TEX;
+    // Each function's parity class (padding functions: class 0, zero table).
+    let cls: Vec<usize> = (0..npad).map(|i| if i < nc { (eps_x[i] < 0.0) as usize + 2 * (eps_y[i] < 0.0) as usize } else { 0 }).collect();
+    // Per block: for each instance the sums `[i][c]` in the canonical frame.
     let partials: Vec<Vec<f64>> = blocks
         .par_iter()
         .map(|&(b0, b1)| {
-            let mut acc = vec![[0.0f64; LANES]; n_inst * 2 * npad];
+            let mut acc = vec![[0.0f64; LANES]; n_inst * npad];
             if opts.is_cancelled() {
-                return vec![0.0; n_inst * 2 * nc * 3];
+                return vec![0.0; n_inst * nc * 3];
             }
             let mut dirs = vec![[0.0f64; 3]; n];
             let mut wts = vec![0.0f64; n];
-            let mut ybuf = vec![0.0f64; SPAN * nc];
-            let mut tab_r = vec![0.0f64; npad * STRIDE];
-            let mut tab_l = vec![0.0f64; npad * STRIDE];
-            let mut rbuf = vec![0.0f64; STRIDE];
+            let mut ybuf = vec![0.0f64; span * nc];
+            let mut tab = vec![0.0f64; npad * span];
+            let mut folds = vec![0.0f64; 4 * 3 * span];
             for b in b0..b1 {
                 canonical_row(layout, n, b, &mut dirs, &mut wts);
                 let bottom = n - 1 - b;
-                // Columns with weight: the right half up to the last texel of weight on either
-                // side (all of a cube row; a disc row's chord).
+                // Columns with weight: the right half up to its last texel of weight (all of a
+                // cube row; a disc row's chord).
                 let mut x_end = n;
-                while x_end > n / 2 && wts[x_end - 1] <= 0.0 && wts[n - x_end] <= 0.0 {
+                while x_end > n / 2 && wts[x_end - 1] <= 0.0 {
                     x_end -= 1;
                 }
                 let mut x0 = n / 2;
                 while x0 < x_end {
-                    let x1 = (x0 + SPAN).min(x_end);
+                    let x1 = (x0 + span).min(x_end);
                     let len = x1 - x0;
+                    let chunks = len.div_ceil(TEX);
                     eval_basis_batch_serial(lmax, &dirs[x0..x1], &mut ybuf[..len * nc]).expect("lmax checked");
-                    // Right: columns x0..x1. Left: their mirrors n−x1 .. min(n−x0, n/2)
-                    // (the middle column of an odd n is its own mirror, counted once, on the right).
-                    let (lo, hi) = (n - x1, (n - x0).min(n / 2));
-                    for i in 0..nc {
-                        let tr = &mut tab_r[i * STRIDE..(i + 1) * STRIDE];
-                        for j in 0..len {
-                            let v = ybuf[j * nc + i] * wts[x0 + j];
-                            tr[3 * j..3 * j + 3].fill(v);
+                    for (j, yj) in ybuf[..len * nc].chunks_exact(nc).enumerate() {
+                        let wj = wts[x0 + j];
+                        for i in 0..nc {
+                            tab[i * span + j] = yj[i] * wj;
                         }
-                        tr[3 * len..].fill(0.0);
-                        let tl = &mut tab_l[i * STRIDE..(i + 1) * STRIDE];
-                        for j in 0..hi - lo {
-                            let xl = lo + j;
-                            let jr = n - 1 - xl - x0;
-                            let v = eps_x[i] * ybuf[jr * nc + i] * wts[xl];
-                            tl[3 * j..3 * j + 3].fill(v);
-                        }
-                        tl[3 * (hi - lo)..].fill(0.0);
                     }
+                    for i in 0..nc {
+                        tab[i * span + len..(i + 1) * span].fill(0.0);
+                    }
+                    // The mirrors of columns x0..x1: n−x1 .. min(n−x0, n/2) reversed (the middle
+                    // column of an odd n is its own mirror, counted once, on the right), from
+                    // entry `off` of the span on.
+                    let (lo, hi) = (n - x1, (n - x0).min(n / 2));
+                    let off = len - (hi - lo);
                     for (k, ins) in inst.iter().enumerate() {
                         let im = &map.images()[ins.img];
-                        for (h, y) in [(0, b), (1, bottom)] {
-                            if h == 1 && bottom == b {
-                                continue;
-                            }
-                            let row = im.row(ins.y0 + y);
-                            let a = &mut acc[(2 * k + h) * npad..(2 * k + h + 1) * npad];
-                            let chunks = load_row(&row[3 * (ins.x0 + x0)..3 * (ins.x0 + x1)], &mut rbuf);
-                            span_dots(fma, &rbuf, &tab_r, chunks, a);
-                            if hi > lo {
-                                let chunks = load_row(&row[3 * (ins.x0 + lo)..3 * (ins.x0 + hi)], &mut rbuf);
-                                span_dots(fma, &rbuf, &tab_l, chunks, a);
-                            }
+                        let (top, bot) = (im.row(ins.y0 + b), im.row(ins.y0 + bottom));
+                        fn seg(row: &[f32], x: usize, a: usize, z: usize) -> &[f32] {
+                            &row[3 * (x + a)..3 * (x + z)]
                         }
+                        let seg = |row, a, z| seg(row, ins.x0, a, z);
+                        let st = 3 * span;
+                        load_planes(seg(top, x0, x1), false, 0, chunks, &mut folds[..st]);
+                        load_planes(seg(top, lo, hi), true, off, chunks, &mut folds[st..2 * st]);
+                        if bottom != b {
+                            load_planes(seg(bot, x0, x1), false, 0, chunks, &mut folds[2 * st..3 * st]);
+                            load_planes(seg(bot, lo, hi), true, off, chunks, &mut folds[3 * st..4 * st]);
+                        } else {
+                            folds[2 * st..].fill(0.0);
+                        }
+                        fold4(&mut folds, st, chunks * LANES);
+                        span_dots(fma, &folds, &cls, &tab, span, chunks, &mut acc[k * npad..(k + 1) * npad]);
                     }
                     x0 = x1;
                 }
@@ -307,19 +337,19 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
             if let Some(p) = opts.progress {
                 p(total_rows * b1 / n_top - total_rows * b0 / n_top);
             }
-            // Lanes to channels: lane l is channel l mod 3.
-            let mut out = vec![0.0; n_inst * 2 * nc * 3];
-            for kh in 0..n_inst * 2 {
+            // Lanes to channels: lane l is channel l / TEX.
+            let mut out = vec![0.0; n_inst * nc * 3];
+            for k in 0..n_inst {
                 for i in 0..nc {
-                    for (l, v) in acc[kh * npad + i].iter().enumerate() {
-                        out[(kh * nc + i) * 3 + l % 3] += v;
+                    for (l, v) in acc[k * npad + i].iter().enumerate() {
+                        out[(k * nc + i) * 3 + l / TEX] += v;
                     }
                 }
             }
             out
         })
         .collect();
-    let mut sums = vec![0.0; n_inst * 2 * nc * 3];
+    let mut sums = vec![0.0; n_inst * nc * 3];
     for p in partials {
         for (a, b) in sums.iter_mut().zip(p) {
             *a += b;
@@ -327,9 +357,7 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
     }
     let mut result = vec![0.0; 3 * nc];
     for (k, ins) in inst.iter().enumerate() {
-        let top = &sums[2 * k * nc * 3..(2 * k + 1) * nc * 3];
-        let bot = &sums[(2 * k + 1) * nc * 3..(2 * k + 2) * nc * 3];
-        let s: Vec<f64> = (0..nc * 3).map(|j| top[j] + eps_y[j / 3] * bot[j]).collect();
+        let s = sums[k * nc * 3..(k + 1) * nc * 3].to_vec();
         let m = match &opts.rotation {
             Some(r) => mat_mul(r, &ins.m),
             None => ins.m,
@@ -359,7 +387,7 @@ mod tests {
                 let mut rows = vec![vec![0.0; w]; w];
                 let mut d = vec![[0.0; 3]; w];
                 for (y, r) in rows.iter_mut().enumerate() {
-                    disc_row_geometry(layout, w, y, &mut d, r);
+                    crate::envmap::disc_row_geometry(layout, w, y, &mut d, r);
                 }
                 let scale = rows.iter().flatten().fold(0.0f64, |m, v| m.max(*v));
                 let mut worst = 0.0f64;
