@@ -42,17 +42,17 @@ def light(cli, probe, tmp_path_factory):
 SHRM_BUILDS = {
     "map-auto": lambda probe, lj: ([probe, "--brdf", "phong:s=8"], (str(probe), "phong:s=8"), {}),
     "json-given": lambda probe, lj: (
-        [lj, "--brdf", "blinn:s=16", "--lmax", 6, "--view-lmax", 2, "--size", 16],
+        [lj, "--brdf", "blinn:s=16", "--lmax", 6, "--view-lmax", 2, "--grid", 16],
         (str(lj), "blinn:s=16"),
         dict(lmax=6, view_lmax=2, size=16),
     ),
     "rotated": lambda probe, lj: (
-        [probe, "--brdf", "lambert:albedo=0.5", "--size", 12, "--rotate", "axis-angle:1,0,0,40"],
+        [probe, "--brdf", "lambert:albedo=0.5", "--grid", 12, "--rotate", "axis-angle:1,0,0,40"],
         (str(probe), "lambert:albedo=0.5"),
         dict(size=12, rotation="axis-angle:1,0,0,40"),
     ),
     "reference": lambda probe, lj: (
-        [probe, "--brdf", "phong:s=4", "--size", 8, "--reference", "--reference-env", 16],
+        [probe, "--brdf", "phong:s=4", "--grid", 8, "--reference", "--reference-env", 16],
         (str(probe), "phong:s=4"),
         dict(size=8, reference=True, reference_env=16),
     ),
@@ -99,7 +99,7 @@ def test_shrm_properties_view_and_pickling(probe, tmp_path):
 
 def test_shrm_eval_matches_the_cli(cli, probe, tmp_path):
     path = tmp_path / "p.shrm"
-    cli.run("shrm", "build", probe, "--brdf", "blinn:s=12", "--lmax", 8, "--view-lmax", 2, "--size", 16, "-o", path)
+    cli.run("shrm", "build", probe, "--brdf", "blinn:s=12", "--lmax", 8, "--view-lmax", 2, "--grid", 16, "-o", path)
     rng = np.random.default_rng(4)
     normals = rng.normal(size=(5, 3)).astype(np.float32)
     views = (normals + rng.normal(scale=0.5, size=(5, 3))).astype(np.float32)
@@ -212,3 +212,23 @@ def test_compare_matches_the_cli(cli, bunny, probe, tmp_path):
     # Identical images: no error, PSNR None.
     _, same = shlight.compare(ia, ia)
     assert same["mean_rel_error"] == 0.0 and same["psnr_db"] is None
+
+
+def test_render_view_presets_match_the_cli(cli, bunny, light, tmp_path):
+    """view= frames the bounding box from a named side, as `shlight render --view` (the same
+    image, the same printed camera); "front" is the default framing; view= with camera= is a
+    ValueError."""
+    lj, c = light
+    for view in ["back", "top", "three-quarter"]:
+        out = tmp_path / f"{view}.pfm"
+        r = cli.run("render", bunny, "--light", lj, "--mode", "irradiance", "--size", "24x16", "--view", view, "-o", out)
+        img, info = shlight.render(bunny, c, "irradiance", size="24x16", view=view, return_info=True)
+        assert np.array_equal(img, read_pfm(out)), view
+        assert f"camera: --view {view}: --camera {info['camera']}" in r.stderr
+    front, fi = shlight.render(bunny, c, "irradiance", size="24x16", view="front", return_info=True)
+    default, di = shlight.render(bunny, c, "irradiance", size="24x16", return_info=True)
+    assert fi["camera"] == di["camera"] and np.array_equal(front, default)
+    with pytest.raises(ValueError, match="camera and view"):
+        shlight.render(bunny, c, "irradiance", size=8, view="back", camera="0,0,5,0,0,0,0,1,0,30")
+    with pytest.raises(ValueError, match="three-quarter"):
+        shlight.render(bunny, c, "irradiance", size=8, view="side")

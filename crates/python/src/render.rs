@@ -21,7 +21,7 @@ use shlight_render::compare::{auto_range, compare as compare_images, heat_map, M
 use shlight_render::environment::Environment;
 use shlight_render::job::{check_transfer_mesh, light_from_coeffs, parse_sampling, render_job, scene_albedo, AlbedoError, Background, Hooks, JobError, RenderInputs, RenderMode, RenderRequest};
 use shlight_render::mesh::{Scene, VertexAlbedo};
-use shlight_render::perspective::{parse_camera, PerspectiveCamera};
+use shlight_render::perspective::{parse_camera, PerspectiveCamera, ViewPreset};
 use shlight_render::spelling::Spelling;
 use shlight_sh::rotation::Mat3;
 use shlight_sh::ShCoeffs;
@@ -187,7 +187,10 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
 ///
 /// size: N, (width, height) or "WxH" (default 512x512). camera: None (from +z looking toward −z at the centre of
 /// the bounding box, +y up, 30° vertical field of view, framing the box), a spec string
-/// "ex,ey,ez,tx,ty,tz,ux,uy,uz,fov" or those ten numbers. rotate_light: None, a 3x3 matrix, a
+/// "ex,ey,ez,tx,ty,tz,ux,uy,uz,fov" or those ten numbers. view: None or a named view around
+/// the bounding box, as `shlight render --view`: "front" (from +z, the default framing),
+/// "back" (−z), "left" (−x), "right" (+x), "top" (+y, image up −z), "bottom" (−y, image up +z)
+/// or "three-quarter" (front right, 45° around and 30° up); not with camera=. rotate_light: None, a 3x3 matrix, a
 /// Rotation or a spec string (the environment turned by R: a light at d moves to R d).
 /// background: "env" (the environment itself), "sh" (its SH reconstruction at the lmax that
 /// lights the mesh) or "black". albedo: None (the mesh's vertex colours, else 1), one value or
@@ -205,7 +208,7 @@ fn image_to_numpy<'py>(py: Python<'py>, img: Image) -> PyResult<Bound<'py, PyAny
 /// light_lmax, transfer (the Transfer baked on the fly, or None), shrm (the Shrm built on the
 /// fly, or None), path_stats (pixels, paths, rays, seconds of mode "reference", else None).
 #[pyfunction]
-#[pyo3(signature = (mesh, light, mode, *, size=None, camera=None, rotate_light=None, background="env", lmax=None, samples=None, bounces=None, albedo=None, seed=1, spp=None, sampling=None, light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None, backend=None, weld=false, layout=None, sanitize=false, return_info=false, progress=None, threads=None, backfaces=None, visibility=None))]
+#[pyo3(signature = (mesh, light, mode, *, size=None, camera=None, view=None, rotate_light=None, background="env", lmax=None, samples=None, bounces=None, albedo=None, seed=1, spp=None, sampling=None, light_lmax=None, phong=None, kd=None, ks=None, brdf=None, shrm=None, prt=None, backend=None, weld=false, layout=None, sanitize=false, return_info=false, progress=None, threads=None, backfaces=None, visibility=None))]
 #[allow(clippy::too_many_arguments)]
 fn render<'py>(
     py: Python<'py>,
@@ -214,6 +217,7 @@ fn render<'py>(
     mode: &str,
     size: Option<&Bound<'py, PyAny>>,
     camera: Option<&Bound<'py, PyAny>>,
+    view: Option<&str>,
     rotate_light: Option<&Bound<'py, PyAny>>,
     background: &str,
     lmax: Option<usize>,
@@ -246,13 +250,17 @@ fn render<'py>(
         _ => (512, 512),
     };
     let camera = camera.filter(|c| !c.is_none()).map(|c| camera_from(c, w, h)).transpose()?;
+    let view: Option<ViewPreset> = view.map(|v| v.parse().map_err(|e| PyValueError::new_err(format!("view: {e}")))).transpose()?;
+    if camera.is_some() && view.is_some() {
+        return Err(PyValueError::new_err("camera and view: give one (view frames the bounding box from a named side; camera places the eye)"));
+    }
     let rotation = rotation_from(rotate_light, "rotate_light")?;
     let mode = RenderMode::parse(mode).map_err(value_error)?;
     let sampling = sampling.map(parse_sampling).transpose().map_err(value_error)?;
     let background = Background::parse(background).map_err(value_error)?;
     let shrm = shrm.filter(|s| !s.is_none());
     let prt = prt.filter(|s| !s.is_none());
-    let req = RenderRequest {
+    let mut req = RenderRequest {
         mode,
         width: w,
         height: h,
@@ -327,6 +335,9 @@ fn render<'py>(
     let shrm_obj = shrm.map(shrm_from).transpose()?;
     let m = mesh_obj.get();
     let mesh_name = m.name();
+    if let Some(v) = view {
+        req.camera = Some(PerspectiveCamera::view(&m.inner.bounds(), w, h, v).map_err(|e| PyValueError::new_err(format!("{mesh_name}: {e}")))?);
+    }
     let albedo = albedo_from(albedo, &m.inner)?;
     let light = LightInput::from(light)?;
     let py_shrm = shrm_obj.as_ref().map(|s| &s.get().inner);

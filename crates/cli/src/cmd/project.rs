@@ -102,10 +102,11 @@ pub struct Args {
     pub lmax: usize,
     /// Rotate the environment first: axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C (degrees,
     /// R = Rz(A)·Ry(B)·Rz(C)) | quaternion:w,x,y,z | matrix:m00,…,m22. A light at d moves to R d.
+    /// Default: no rotation.
     #[arg(long, allow_hyphen_values = true)]
     pub rotate: Option<String>,
     /// Window the coefficients against ringing: none, hanning[:w=W], lanczos[:w=W], sinc4[:w=W],
-    /// gaussian[:t=T], laplacian[:lambda=L], dering[:family=F].
+    /// gaussian[:t=T], laplacian[:lambda=L], dering[:family=F]. Default: none.
     #[arg(long)]
     pub window: Option<String>,
     /// Projection algorithm: auto (separable for lat-long maps, per-texel otherwise),

@@ -125,7 +125,7 @@ pub struct RelightArgs {
     prt: PathBuf,
     /// Radiance coefficient file (lmax at least the transfer's; 1 or matching channels).
     light: PathBuf,
-    /// Rotate the lighting first (see below).
+    /// Rotate the lighting first (see below). Default: no rotation.
     #[arg(long, allow_hyphen_values = true)]
     rotate: Option<String>,
     /// Glossy: direction toward the viewer x,y,z.

@@ -82,7 +82,7 @@ pub struct Args {
     /// the diameter of a disc map).
     #[arg(long)]
     pub size: String,
-    /// Window the coefficients first (see `shlight project --help`).
+    /// Window the coefficients first (see `shlight project --help`). Default: none.
     #[arg(long)]
     pub window: Option<String>,
     /// Compare with this source map (a path with {face} for six faces).

@@ -233,7 +233,7 @@ pub struct Args {
     /// Image size WxH, or N for N×N.
     #[arg(long, default_value = "512")]
     size: String,
-    /// Rotate the light (see below).
+    /// Rotate the light (see below). Default: no rotation.
     #[arg(long, allow_hyphen_values = true, alias = "rotate-light")]
     rotate: Option<String>,
     #[arg(long, value_enum, default_value = "env")]

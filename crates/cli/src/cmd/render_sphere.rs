@@ -45,7 +45,8 @@ pub struct Args {
     /// Degree of the SH used by diffuse-sh, diff and mirror.
     #[arg(long, default_value_t = 2)]
     lmax: usize,
-    /// Window for the mirror's reconstruction (none, hanning, lanczos, sinc4, gaussian, dering, …).
+    /// Window for the mirror's reconstruction: none (default), hanning, lanczos, sinc4, gaussian,
+    /// dering, … (see `shlight project --help`).
     #[arg(long)]
     window: Option<String>,
     /// Image size in pixels (square).

@@ -75,6 +75,7 @@ struct BuildArgs {
     grid: Option<usize>,
     /// Rotate the lighting first (the environment turned by R: a light at d moves to R d):
     /// axis-angle:ax,ay,az,DEG | euler-zyz:A,B,C | quaternion:w,x,y,z | matrix:m00,…,m22.
+    /// Default: no rotation.
     #[arg(long, allow_hyphen_values = true)]
     rotate: Option<String>,
     /// Target of the automatic choice, per direction: over (axis, view) pairs (axes uniformly
