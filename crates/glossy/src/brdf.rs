@@ -330,6 +330,19 @@ impl Brdf {
         )
     }
 
+    /// The Fresnel view factor of the reflection map, if it has one: a microfacet BRDF's F0 when
+    /// every channel lies in `[VIEW_FRESNEL_MIN_F0, 1)` (F0 = 1 makes Schlick's F constant; below
+    /// the floor F(N·V) is too close to 0 at normal views to divide by). Its map expands
+    /// `ρ̂ / F(N·V)` and multiplies `F(N·V)` back at the look-up ([`schlick`]; docs/glossy.md,
+    /// "The Fresnel view factor"): the factor depends on the view alone, so it comes out of
+    /// the lighting integral exactly, and the rest is smooth where the Fresnel rise is steep.
+    pub fn view_fresnel(&self) -> Option<[f64; 3]> {
+        match &self.model {
+            Model::Microfacet { f0, .. } if f0.iter().all(|f| (VIEW_FRESNEL_MIN_F0..1.0).contains(f)) => Some(*f0),
+            _ => None,
+        }
+    }
+
     /// A rough angular width (radians) of the kernel's lobe in the map's frame, used to place
     /// quadrature nodes (it need not be accurate).
     pub fn lobe_width(&self) -> f64 {
@@ -428,6 +441,25 @@ impl Brdf {
         }
         self.kernel(n, v, wi)
     }
+}
+
+/// The smallest F0 (every channel) whose microfacet maps carry the Fresnel view factor
+/// ([`Brdf::view_fresnel`]): the factor `F(1) = F0` is the smallest value it takes.
+pub const VIEW_FRESNEL_MIN_F0: f64 = 0.01;
+
+/// Schlick's Fresnel `F0 + (1 − F0)(1 − c)^5` per channel at `c = N·V` (clamped to [0, 1]).
+#[inline]
+pub fn schlick(f0: [f64; 3], c: f64) -> [f64; 3] {
+    let s5 = (1.0 - c.clamp(0.0, 1.0)).powi(5);
+    f0.map(|f| f + (1.0 - f) * s5)
+}
+
+/// `N·V` of a view coordinate `wo` in the map's frame ([`local_normal_view`]; 0 where N is
+/// undefined).
+#[inline]
+pub fn local_cos_view(frame: Frame, wo: [f64; 3]) -> f64 {
+    let (n, v) = local_normal_view(frame, wo);
+    dot(n, v).clamp(0.0, 1.0)
 }
 
 /// The normal and the view, in the map's frame, of a view coordinate `wo` (see

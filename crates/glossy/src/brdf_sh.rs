@@ -63,11 +63,27 @@ pub struct BrdfCoeffs {
     channels: usize,
     /// `[((p (P+1) + q) (L+1) + l) channels + c]`, zero where q > min(l, p).
     data: Vec<f64>,
+    /// The map frame and F0 of the Fresnel view factor these coefficients were divided by, if
+    /// any: they expand `ρ̂ / F(N·V)` ([`Brdf::view_fresnel`], [`coefficients`]).
+    view_factor: Option<(Frame, [f64; 3])>,
 }
 
 impl BrdfCoeffs {
     pub fn zeros(lmax: usize, view_lmax: usize, channels: usize) -> BrdfCoeffs {
-        BrdfCoeffs { lmax, view_lmax, channels, data: vec![0.0; (view_lmax + 1) * (view_lmax + 1) * (lmax + 1) * channels] }
+        BrdfCoeffs { lmax, view_lmax, channels, data: vec![0.0; (view_lmax + 1) * (view_lmax + 1) * (lmax + 1) * channels], view_factor: None }
+    }
+    /// The F0 of the Fresnel view factor `F(N·V)` the kernel was divided by before the expansion
+    /// (multiply it back per channel at the look-up: [`crate::brdf::schlick`]), if any.
+    pub fn view_fresnel(&self) -> Option<[f64; 3]> {
+        self.view_factor.map(|v| v.1)
+    }
+    /// The per-channel view factor these coefficients' series is multiplied by at the view
+    /// coordinate `wo` (in the map's frame; 1 without a factor).
+    pub fn view_factor_at(&self, wo: [f64; 3]) -> [f64; 3] {
+        match self.view_factor {
+            Some((frame, f0)) => crate::brdf::schlick(f0, crate::brdf::local_cos_view(frame, wo)),
+            None => [1.0; 3],
+        }
     }
     pub fn lmax(&self) -> usize {
         self.lmax
@@ -107,6 +123,7 @@ impl BrdfCoeffs {
     pub fn truncate(&self, lmax: usize, view_lmax: usize) -> BrdfCoeffs {
         let (lmax, view_lmax) = (lmax.min(self.lmax), view_lmax.min(self.view_lmax));
         let mut out = BrdfCoeffs::zeros(lmax, view_lmax, self.channels);
+        out.view_factor = self.view_factor;
         for p in 0..=view_lmax {
             for q in 0..=p {
                 for l in q..=lmax {
@@ -211,6 +228,18 @@ fn theta_nodes(a: f64, b: f64, n: usize, out: &mut Vec<(f64, f64)>) {
 
 /// `ρ̂_lpq` by the 3-D quadrature, whatever the BRDF (the closed form is [`phong_closed_form`]).
 pub fn quadrature(brdf: &Brdf, lmax: usize, view_lmax: usize, rule: &QuadratureRule) -> BrdfCoeffs {
+    quadrature_divided(brdf, lmax, view_lmax, rule, None)
+}
+
+/// A per-channel function of the view coordinate (in the map's frame) that a kernel is divided
+/// by before its expansion ([`quadrature_divided`]).
+pub type ViewFactor<'a> = &'a (dyn Fn([f64; 3]) -> [f64; 3] + Sync);
+
+/// [`quadrature`] of the kernel divided by `divide_by(ω_o)` (when given): the coefficients of
+/// `ρ̂ / g(ω_o)`, so that `ρ̂ = g(ω_o) Σ ρ̂̃_lpq y_lq y_pq` exactly when the series is complete
+/// (the factor depends on the view coordinate alone and comes out of the lighting integral).
+/// Without a factor, bit-identical to [`quadrature`]. `g` must be positive at every view node.
+pub fn quadrature_divided(brdf: &Brdf, lmax: usize, view_lmax: usize, rule: &QuadratureRule, divide_by: Option<ViewFactor>) -> BrdfCoeffs {
     let channels = if brdf.is_grey() { 1 } else { 3 };
     let (lmax, qmax) = (lmax, view_lmax);
     // θ_i nodes.
@@ -266,10 +295,14 @@ pub fn quadrature(brdf: &Brdf, lmax: usize, view_lmax: usize, rule: &QuadratureR
             for ((mu_o, w_o), pv) in view.iter().zip(&pview) {
                 let s_o = (1.0 - mu_o * mu_o).max(0.0).sqrt();
                 let wo = [s_o, 0.0, *mu_o];
+                let inv = divide_by.map(|g| g(wo).map(|x| 1.0 / x));
                 cq.fill(0.0);
                 for ((ph, w_k), cs) in phi.iter().zip(&cosq) {
                     let (sp, cp) = ph.sin_cos();
-                    let k = brdf.kernel_local([s_i * cp, s_i * sp, mu_i], wo);
+                    let mut k = brdf.kernel_local([s_i * cp, s_i * sp, mu_i], wo);
+                    if let Some(inv) = inv {
+                        k = [k[0] * inv[0], k[1] * inv[1], k[2] * inv[2]];
+                    }
                     for q in 0..=qmax {
                         let f = w_k * cs[q];
                         for c in 0..ch {
@@ -332,7 +365,8 @@ fn cache() -> &'static Mutex<HashMap<CacheKey, Arc<BrdfCoeffs>>> {
 }
 
 /// `ρ̂_lpq` of `brdf` up to `(lmax, view_lmax)`: the closed form for pure Phong, the quadrature
-/// otherwise; cached in memory, keyed by the canonical spec and the orders. Only an exact key is
+/// otherwise — of `ρ̂ / F(N·V)` for a microfacet BRDF with a Fresnel view factor
+/// ([`Brdf::view_fresnel`]; [`BrdfCoeffs::view_fresnel`] says so); cached in memory, keyed by the canonical spec and the orders. Only an exact key is
 /// served from the cache: the quadrature's rule depends on the orders, so a truncated
 /// higher-order set would differ in the last bits, and which one was cached depends on the
 /// process's history. The result is a function of `(brdf, lmax, view_lmax)` alone (the same
@@ -351,9 +385,18 @@ pub fn coefficients(brdf: &Brdf, lmax: usize, view_lmax: usize) -> Result<Arc<Br
             return Ok(v.clone());
         }
     }
-    let computed = match brdf.zonal_phong() {
-        Some(s) => phong_closed_form(s, lmax, view_lmax)?,
-        None => quadrature(brdf, lmax, view_lmax, &QuadratureRule::for_brdf(brdf, lmax, view_lmax)),
+    let rule = QuadratureRule::for_brdf(brdf, lmax, view_lmax);
+    let computed = match (brdf.zonal_phong(), brdf.view_fresnel()) {
+        (Some(s), _) => phong_closed_form(s, lmax, view_lmax)?,
+        // The Fresnel view factor: expand ρ̂ / F(N·V), F multiplied back at the look-up.
+        (None, Some(f0)) => {
+            let frame = brdf.frame();
+            let g = move |wo: [f64; 3]| crate::brdf::schlick(f0, crate::brdf::local_cos_view(frame, wo));
+            let mut c = quadrature_divided(brdf, lmax, view_lmax, &rule, Some(&g));
+            c.view_factor = Some((frame, f0));
+            c
+        }
+        (None, None) => quadrature(brdf, lmax, view_lmax, &rule),
     };
     let v = Arc::new(computed);
     cache().lock().unwrap_or_else(|e| e.into_inner()).insert(key, v.clone());
@@ -506,9 +549,57 @@ pub const NEGLIGIBLE_GAIN: f64 = 3e-4;
 /// `L'_l0(d) = Λ_l L_l(d)`); channels averaged. For pure Phong `g_l = c_l` exactly, and the map is
 /// this at every view. The per-pair model uses them for the lighting bands beyond the lighting's
 /// coefficients (a worst-case bound of the view average) and, without coefficients, for all.
+///
+/// With a Fresnel view factor ([`BrdfCoeffs::view_fresnel`]) the coefficients are those of
+/// `ρ̂̃ = ρ̂ / F`, and the view average is that of `F ρ̂̃`: F depends on the view's polar angle
+/// alone (zonal in ω_o), so `∫ F y_pq dω_o` vanishes unless q = 0 and the kernel's own p = 0
+/// coefficient is `Σ_p ρ̂̃_lp0 G_p / √(4π)` with `G_p = ∫ F(ω_o) y_p0(ω_o) dω_o` (to the
+/// coefficients' view degree; [`view_factor_moments`]).
 pub fn zonal_gains(c: &BrdfCoeffs) -> Vec<f64> {
     let ch = c.channels();
-    (0..=c.lmax()).map(|l| lambda(l) * (0..ch).map(|k| c.get(l, 0, 0, k)).sum::<f64>() / (ch as f64 * (4.0 * PI).sqrt())).collect()
+    let moments = c.view_fresnel().map(|_| view_factor_moments(c));
+    (0..=c.lmax())
+        .map(|l| {
+            let sum: f64 = (0..ch)
+                .map(|k| match &moments {
+                    None => c.get(l, 0, 0, k),
+                    Some(g) => (0..=c.view_lmax()).map(|p| c.get(l, p, 0, k) * g[p][k.min(2)]).sum::<f64>() / (4.0 * PI).sqrt(),
+                })
+                .sum();
+            lambda(l) * sum / (ch as f64 * (4.0 * PI).sqrt())
+        })
+        .collect()
+}
+
+/// `G_p = ∫ F(ω_o) y_p0(ω_o) dω_o = 2π ∫ F(μ) P̄_p(μ) dμ` per channel for `p ≤ P_B` of the view
+/// factor of `c` (Gauss–Legendre in μ on each half, 64 nodes: F is a polynomial of N·V, which is
+/// `√((1+μ)/2)` in the reflection frame and `|μ|` in the even ones); `√(4π) δ_p0` without one.
+pub fn view_factor_moments(c: &BrdfCoeffs) -> Vec<[f64; 3]> {
+    let pb = c.view_lmax();
+    let mut out = vec![[0.0; 3]; pb + 1];
+    let Some((frame, f0)) = c.view_factor else {
+        out[0] = [(4.0 * PI).sqrt(); 3];
+        return out;
+    };
+    let (x, w) = gauss_legendre(64);
+    let mut pl = vec![0.0; pb + 1];
+    for (lo, hi) in [(-1.0, 0.0), (0.0, 1.0)] {
+        for (xi, wi) in x.iter().zip(&w) {
+            let mu: f64 = 0.5 * (lo + hi) + 0.5 * (hi - lo) * xi;
+            let wt = 0.5 * (hi - lo) * wi * 2.0 * PI;
+            // N·V of the view coordinate (its azimuth does not matter): √((1+μ)/2) in the
+            // reflection frame, the even extension |μ| in the others.
+            let s = (1.0 - mu * mu).max(0.0).sqrt();
+            let g = crate::brdf::schlick(f0, crate::brdf::local_cos_view(frame, [s, 0.0, mu]));
+            legendre_normalized(pb, 0, mu, &mut pl);
+            for p in 0..=pb {
+                for k in 0..3 {
+                    out[p][k] += wt * g[k] * pl[p];
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The highest lighting order [`lighting_lmax_for`] asks for: 64 (Phong s = 256 needs 56;
@@ -649,9 +740,10 @@ fn sample_view_coordinate(frame: Frame, u1: f64, u2: f64) -> [f64; 3] {
 }
 
 /// `c_lp` at one pair: `out[p (lk+1) + l]`. `slots`: per output slot, the lighting coefficients
-/// (to `lk`), the BRDF channel and its weight in the luminance; `rot` is `D(Ry(α))` of the axis' row.
+/// (to `lk`), the BRDF channel and its weight in the luminance; `rot` is `D(Ry(α))` of the axis' row;
+/// `scale` the view factor per BRDF channel at `wo` (1 without one: [`BrdfCoeffs::view_factor_at`]).
 #[allow(clippy::too_many_arguments)]
-fn pair_terms(slots: &[(Vec<f64>, usize, f64)], rot: &shlight_sh::rotation::ShRotation, probe: &BrdfCoeffs, lk: usize, pk: usize, beta: f64, wo: [f64; 3], out: &mut [f64]) {
+fn pair_terms(slots: &[(Vec<f64>, usize, f64)], rot: &shlight_sh::rotation::ShRotation, probe: &BrdfCoeffs, lk: usize, pk: usize, beta: f64, wo: [f64; 3], scale: [f64; 3], out: &mut [f64]) {
     let mut y = vec![0.0; num_coeffs(pk)];
     shlight_sh::eval_basis(pk, wo, &mut y).expect("pk <= 16");
     out.fill(0.0);
@@ -685,7 +777,7 @@ fn pair_terms(slots: &[(Vec<f64>, usize, f64)], rot: &shlight_sh::rotation::ShRo
                         s += y[((p * (p + 1)) as i64 + q) as usize] * r * lq[(q + pk as i64) as usize];
                     }
                 }
-                out[p * (lk + 1) + l] += weight * s;
+                out[p * (lk + 1) + l] += weight * scale[*bc] * s;
             }
         }
     }
@@ -721,7 +813,7 @@ impl PairSums {
                 for (s, chunk) in row.chunks_mut(cell).enumerate() {
                     let beta = 2.0 * PI * (s as f64 + rng.next_f64()) / per_row as f64;
                     let wo = sample_view_coordinate(frame, rng.next_f64(), rng.next_f64());
-                    pair_terms(&slots, &rot, probe, lk, pk, beta, wo, chunk);
+                    pair_terms(&slots, &rot, probe, lk, pk, beta, wo, probe.view_factor_at(wo), chunk);
                 }
                 Ok(row)
             })
@@ -968,8 +1060,10 @@ pub const DEFAULT_MAX_BYTES: u64 = 256 << 20;
 /// `2ε/3`. For every `P_B` and split of ε ([`TRUNCATION_SPLITS`]) the smallest `P_L` whose
 /// truncation meets its share and the smallest grid for the rest (at least the energy
 /// criterion's) are tried; the smallest map that meets every target within the budget is taken.
-/// When none does, the smallest map within 10 % of the best worst ratio of estimate to target
-/// (grids from the mean measure only) is taken and [`OrderChoice::meets_target`] is false. The
+/// When none does, the smallest map within 10 % of the best worst ratio of what the estimate
+/// exceeds the floor no candidate can lower by (the truncation at the probe's own orders) to
+/// target is taken (grids from both measures, within the budget) and
+/// [`OrderChoice::meets_target`] is false. The
 /// probe orders grow until the BRDF's gains beyond them are negligible (`P_L ≤ 160`, `P_B ≤ 16`).
 pub fn choose_orders(
     brdf: &Brdf,
@@ -1049,6 +1143,12 @@ pub fn choose_orders(
         // grid that meet both targets; the smallest map of those (then the lowest P_L).
         let grid = |l: usize, p: usize, floor: f64, peak: bool| -> usize { size.unwrap_or_else(|| model.grid_for(l, p, epsilon, floor, peak).max(energy_grid(l, p)).min(largest_n(p)).max(2)) };
         let mut best: Option<(u64, usize, usize, usize)> = None;
+        // What no candidate can lower: the truncation estimate at the probe's own orders (the
+        // worst-case bound of the lighting bands beyond the lighting's coefficients, and the
+        // energy model's bands beyond the probe). A miss is ranked by what is left above it, so
+        // that a constant bound does not make every P_B look alike.
+        let floor = model.estimate(l_cap.min(model.top()), probe_p, 1 << 20);
+        let rms_floor = estimate_error(&probe, l_cap, probe_p, 1 << 20, spectrum).truncation;
         // When nothing meets ε: (worst ratio of estimate to target, bytes, l, p, n) of every
         // candidate within the budget.
         let mut misses: Vec<(f64, u64, usize, usize, usize)> = Vec::new();
@@ -1071,10 +1171,13 @@ pub fn choose_orders(
                         best = Some((bytes, l, p, n));
                     }
                 } else if best.is_none() {
-                    let n = grid(l, p, 1.0 - share, false);
+                    let n = grid(l, p, 1.0 - share, true);
                     let d = model.estimate(l, p, n);
                     let rms = estimate_error(&probe, l, p, n, spectrum).total();
-                    let r = (d.mean_relative / epsilon).max(d.max_over_peak / (PEAK_FRACTION * epsilon)).max(rms / rms_epsilon);
+                    let over = |x: f64, f: f64| (x - f).max(0.0);
+                    let r = (over(d.mean_relative, floor.mean_parts[0]) / epsilon)
+                        .max(over(d.max_over_peak, floor.max_parts[0]) / (PEAK_FRACTION * epsilon))
+                        .max(over(rms, rms_floor) / rms_epsilon);
                     misses.push((r, map_bytes(p, n), l, p, n));
                 }
             }
@@ -1194,7 +1297,7 @@ mod tests {
             let rot = shlight_sh::rotation::ShRotation::from_matrix(lk, &shlight_sh::rotation::matrix_from_euler_zyz(0.0, alpha, 0.0)).unwrap();
             let wo = sample_view_coordinate(Frame::Reflection, 0.37, 0.81);
             let mut c = vec![0.0; (lk + 1) * (pk + 1)];
-            pair_terms(&slots, &rot, &probe, lk, pk, beta, wo, &mut c);
+            pair_terms(&slots, &rot, &probe, lk, pk, beta, wo, [1.0; 3], &mut c);
             let mut y = vec![0.0; num_coeffs(pk)];
             shlight_sh::eval_basis(pk, wo, &mut y).unwrap();
             for (pl, pb) in [(lk, pk), (5, 2), (0, 0)] {
@@ -1203,6 +1306,56 @@ mod tests {
                 let got: f64 = (0..=pb).map(|p| (0..=pl).map(|l| c[p * (lk + 1) + l]).sum::<f64>()).sum();
                 assert!((got - want).abs() < 1e-10 * (1.0 + want.abs()), "α {alpha} β {beta} ({pl}, {pb}): {got} vs {want}");
             }
+        }
+    }
+
+    #[test]
+    fn fresnel_factored_coefficients_keep_the_kernel_and_its_view_average() {
+        // The factored coefficients times F(N·V) give the kernel's own series, and their
+        // zonal gains (through the moments G_p) the unfactored kernel's view average.
+        for spec in ["ggx:alpha=0.4,f0=0.3/0.5/0.9", "beckmann:alpha=0.5,f0=0.04,frame=reflection-normal"] {
+            let brdf = Brdf::parse(spec).unwrap();
+            let (lk, pk) = (8, 16);
+            let f = coefficients(&brdf, lk, pk).unwrap();
+            assert_eq!(f.view_fresnel(), brdf.view_fresnel());
+            assert!(f.view_fresnel().is_some(), "{spec}");
+            let plain = quadrature(&brdf, lk, pk, &QuadratureRule::for_brdf(&brdf, lk, pk));
+            let (gf, gp) = (zonal_gains(&f), zonal_gains(&plain));
+            for l in 0..=lk {
+                assert!((gf[l] - gp[l]).abs() < 2e-3 * gp[0].abs(), "{spec} l {l}: factored {} plain {}", gf[l], gp[l]);
+            }
+            // Pointwise: F(wo) Σ ρ̃ y y against Σ ρ y y at a few (ω_i, ω_o).
+            let mut yi = vec![0.0; num_coeffs(lk)];
+            let mut yo = vec![0.0; num_coeffs(pk)];
+            let mut worst = 0.0f64;
+            let mut peak = 0.0f64;
+            for (t_i, t_o) in [(0.2, 0.7), (0.5, 1.9), (0.1, 2.6), (1.0, 0.3)] {
+                let wi = [f64::sin(t_i) * 0.6, f64::sin(t_i) * 0.8, f64::cos(t_i)];
+                let wo = [f64::sin(t_o), 0.0, f64::cos(t_o)];
+                shlight_sh::eval_basis(lk, wi, &mut yi).unwrap();
+                shlight_sh::eval_basis(pk, wo, &mut yo).unwrap();
+                let g = f.view_factor_at(wo);
+                let series = |c: &BrdfCoeffs, ch: usize| -> f64 {
+                    let mut acc = 0.0;
+                    for l in 0..=lk {
+                        for p in 0..=pk {
+                            for q in -(l.min(p) as i32)..=(l.min(p) as i32) {
+                                acc += c.get(l, p, q, ch) * yi[((l * (l + 1)) as i64 + q as i64) as usize] * yo[((p * (p + 1)) as i64 + q as i64) as usize];
+                            }
+                        }
+                    }
+                    acc
+                };
+                for ch in 0..3 {
+                    let a = g[ch] * series(&f, ch);
+                    let b = series(&plain, ch);
+                    peak = peak.max(b.abs());
+                    worst = worst.max((a - b).abs());
+                }
+            }
+            // Both are truncated series of the same kernel: they agree to the truncation, not
+            // exactly; the check is that no factor is lost or doubled.
+            assert!(worst < 0.1 * peak, "{spec}: factored {worst} of {peak}");
         }
     }
 

@@ -114,8 +114,8 @@ pub fn reference_maps(brdf: &Brdf, env: &Environment, view_lmax: usize, n: usize
     let (rows, cols) = (n + 1, 2 * n);
     let nq = num_coeffs(view_lmax);
     let views = view_nodes(brdf, view_lmax, extra);
-    // Per view node: (N, V) in the local frame, and w y_pq(ω_o).
-    let local: Vec<([f64; 3], [f64; 3], Vec<f64>)> = views
+    // Per view node: (N, V) in the local frame, w y_pq(ω_o), and the view factor.
+    let local: Vec<([f64; 3], [f64; 3], Vec<f64>, [f64; 3])> = views
         .iter()
         .map(|(wo, w)| {
             let (nl, vl) = local_normal_view(brdf.frame(), *wo);
@@ -129,7 +129,9 @@ pub fn reference_maps(brdf: &Brdf, env: &Environment, view_lmax: usize, n: usize
                     *a += b;
                 }
             }
-            (nl, vl, y.into_iter().map(|v| v * w).collect())
+            // A map with the Fresnel view factor holds the projection of B / F(N·V) (as `build`).
+            let g = brdf.view_fresnel().map_or([1.0; 3], |f0| crate::brdf::schlick(f0, nl[0] * vl[0] + nl[1] * vl[1] + nl[2] * vl[2]));
+            (nl, vl, y.into_iter().map(|v| v * w).collect::<Vec<f64>>(), g)
         })
         .collect();
     let texels: Vec<(usize, usize)> = (0..rows).flat_map(|j| (0..cols).map(move |k| (j, k))).collect();
@@ -145,17 +147,17 @@ pub fn reference_maps(brdf: &Brdf, env: &Environment, view_lmax: usize, n: usize
                     dir[0] * y[0] + dir[1] * y[1] + dir[2] * y[2],
                     dir[0] * d[0] + dir[1] * d[1] + dir[2] * d[2],
                 ];
-                for ((nl, vl, _), bv) in local.iter().zip(b.iter_mut()) {
+                for ((nl, vl, _, _), bv) in local.iter().zip(b.iter_mut()) {
                     let kv = brdf.kernel(*nl, *vl, wi);
                     for c in 0..3 {
                         bv[c] += w * kv[c] * l[c];
                     }
                 }
             }
-            for ((_, _, yw), bv) in local.iter().zip(&b) {
+            for ((_, _, yw, g), bv) in local.iter().zip(&b) {
                 for i in 0..nq {
                     for c in 0..3 {
-                        acc[i * 3 + c] += yw[i] * bv[c];
+                        acc[i * 3 + c] += yw[i] * bv[c] / g[c];
                     }
                 }
             }
@@ -180,6 +182,7 @@ pub fn reference_maps(brdf: &Brdf, env: &Environment, view_lmax: usize, n: usize
         mean_radiance: mean.to_vec(),
         estimated_error: None,
         source: "brute-force angular prefiltering".into(),
+        view_fresnel: brdf.view_fresnel(),
         data,
     })
 }

@@ -38,8 +38,11 @@ use std::path::Path;
 
 /// The 8 bytes every `.shrm` file starts with.
 pub const MAGIC: &[u8; 8] = b"SHLTSHRM";
-/// The format version this crate writes and reads.
+/// The format version of a map without a view factor (every map before issue 14's factor).
 pub const VERSION: u32 = 1;
+/// The format version of a map with the Fresnel view factor (header key `view_fresnel_f0`): a
+/// reader of version 1 would ignore the key and shade without the factor, so these files say 2.
+pub const VERSION_VIEW_FACTOR: u32 = 2;
 /// The largest `.shrm` file [`Shrm::read`] reads: 16 GiB (a larger one is refused before it is
 /// read). The build's default storage budget is 256 MiB (`--max-mib`); a 512-step map
 /// (513 × 1024 texels) at view degree 8 (81 coefficients) in RGB is 0.5 GB, and the cap leaves
@@ -75,6 +78,11 @@ pub struct Shrm {
     pub estimated_error: Option<f64>,
     /// Where the lighting came from.
     pub source: String,
+    /// The F0 (per channel, r/g/b) of the **Fresnel view factor**, if any: the coefficients hold
+    /// the map of `ρ̂ / F(N·V)` and the exit radiance is `F(N·V) Σ B_i y_i(ω_o)` with Schlick's
+    /// `F(c) = F0 + (1 − F0)(1 − c)^5` at the look-up's own N·V (docs/glossy.md, "The Fresnel
+    /// view factor"). Channel c of a map uses `view_fresnel[min(c, 2)]`.
+    pub view_fresnel: Option<[f64; 3]>,
     /// `[((row · cols + col) · (P_B+1)² + i) · channels + c]`, `i = p(p+1)+q`.
     pub data: Vec<f32>,
 }
@@ -250,6 +258,7 @@ pub fn build(light: &ShCoeffs, brdf: &Brdf, coeffs: &BrdfCoeffs, lmax: usize, vi
         mean_radiance: mean_radiance(light, ch),
         estimated_error: None,
         source: String::new(),
+        view_fresnel: coeffs.view_fresnel(),
         data,
     })
 }
@@ -295,7 +304,8 @@ pub fn exact_shade(light: &ShCoeffs, coeffs: &BrdfCoeffs, frame: Frame, lmax: us
     let mut yb = vec![0.0; nq];
     eval_basis(view_lmax, wo, &mut yb)?;
     let ch = b.len() / nq;
-    Ok((0..ch).map(|c| (0..nq).map(|i| b[i * ch + c] * yb[i]).sum()).collect())
+    let g = coeffs.view_factor_at(wo);
+    Ok((0..ch).map(|c| g[c.min(2)] * (0..nq).map(|i| b[i * ch + c] * yb[i]).sum::<f64>()).collect())
 }
 
 impl Shrm {
@@ -397,6 +407,13 @@ impl Shrm {
                 }
             }
         }
+        if let Some(f0) = self.view_fresnel {
+            // The Fresnel view factor, exactly (it depends on N·V alone).
+            let g = crate::brdf::schlick(f0, dot(n, v));
+            for (c, o) in out[..ch].iter_mut().enumerate() {
+                *o *= g[c.min(2)];
+            }
+        }
     }
 
     /// Exit radiance as RGB `f32` (the first three channels; one channel is repeated).
@@ -476,6 +493,10 @@ impl Shrm {
             "estimated_error": self.estimated_error,
             "source": self.source,
         });
+        let mut header = header;
+        if let Some(f0) = self.view_fresnel {
+            header["view_fresnel_f0"] = serde_json::json!(f0);
+        }
         let mut json = serde_json::to_string(&header).expect("json");
         // Pad so the data starts on a 16-byte boundary.
         while (16 + json.len()) % 16 != 0 {
@@ -483,7 +504,7 @@ impl Shrm {
         }
         let mut out = Vec::with_capacity(16 + json.len() + 4 * self.data.len() + 8);
         out.extend_from_slice(MAGIC);
-        out.extend(VERSION.to_le_bytes());
+        out.extend(if self.view_fresnel.is_some() { VERSION_VIEW_FACTOR } else { VERSION }.to_le_bytes());
         out.extend((json.len() as u32).to_le_bytes());
         out.extend(json.as_bytes());
         for v in &self.data {
@@ -504,8 +525,8 @@ impl Shrm {
             return Err(bad("not a .shrm file (the first 8 bytes are not SHLTSHRM)".into()));
         }
         let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4"));
-        if version != VERSION {
-            return Err(bad(format!(".shrm version {version} is not supported (this shlight reads version {VERSION})")));
+        if version != VERSION && version != VERSION_VIEW_FACTOR {
+            return Err(bad(format!(".shrm version {version} is not supported (this shlight reads versions {VERSION} and {VERSION_VIEW_FACTOR})")));
         }
         let jlen = u32::from_le_bytes(bytes[12..16].try_into().expect("4")) as usize;
         if bytes.len() < 16 + jlen {
@@ -560,6 +581,22 @@ impl Shrm {
             let count = data.iter().filter(|v| !v.is_finite()).count();
             return Err(bad(format!("corrupt .shrm file: {count} coefficient values are NaN or infinite (the first, value {k}, is {})", data[k])));
         }
+        // Version 2 carries the Fresnel view factor's F0: three numbers in [0.01, 1) (what a build
+        // writes); version 1 has none (a key there is ignored, as version 1 readers ignore it).
+        let view_fresnel = if version == VERSION_VIEW_FACTOR {
+            let f0: Option<Vec<f64>> = h.get("view_fresnel_f0").and_then(|v| v.as_array()).map(|a| a.iter().filter_map(|x| x.as_f64()).collect());
+            match f0.as_deref() {
+                Some(&[r, g, b]) if [r, g, b].iter().all(|f| (crate::brdf::VIEW_FRESNEL_MIN_F0..1.0).contains(f)) => Some([r, g, b]),
+                _ => {
+                    return Err(bad(format!(
+                        "a version 2 .shrm header needs \"view_fresnel_f0\": three numbers in [{}, 1)",
+                        crate::brdf::VIEW_FRESNEL_MIN_F0
+                    )))
+                }
+            }
+        } else {
+            None
+        };
         let mean_radiance: Vec<f64> = h.get("mean_radiance").and_then(|v| v.as_array()).map(|a| a.iter().filter_map(|x| x.as_f64()).collect()).unwrap_or_default();
         Ok(Shrm {
             brdf,
@@ -572,6 +609,7 @@ impl Shrm {
             mean_radiance,
             estimated_error: h.get("estimated_error").and_then(|v| v.as_f64()),
             source: h.get("source").and_then(|v| v.as_str()).unwrap_or("").to_string(),
+            view_fresnel,
             data,
         })
     }

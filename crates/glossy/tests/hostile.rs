@@ -103,8 +103,21 @@ fn shrm_truncated_lying_corrupt() {
     b[0] = b'X';
     assert_says(&shrm_read_error(&dir, "magic.shrm", &b), "not a .shrm file");
     let mut b = good.clone();
-    b[8] = 2;
-    assert_says(&shrm_read_error(&dir, "version.shrm", &b), "version 2 is not supported");
+    b[8] = 3;
+    assert_says(&shrm_read_error(&dir, "version.shrm", &b), "version 3 is not supported");
+    // Version 2 (the Fresnel view factor) needs its F0: absent, short, NaN, out of [0.01, 1).
+    let mut v2 = good.clone();
+    v2[8] = 2;
+    let v2 = with_header(&v2, |_| {});
+    assert_says(&shrm_read_error(&dir, "v2.shrm", &v2), "needs \"view_fresnel_f0\"");
+    for (k, bad) in [serde_json::json!([0.04, 0.04]), serde_json::json!([0.04, "x", 0.04]), serde_json::json!([0.04, 0.04, 1.0]), serde_json::json!([0.0, 0.5, 0.5]), serde_json::json!("0.04")].into_iter().enumerate() {
+        let b = with_header(&v2, |h| h["view_fresnel_f0"] = bad.clone());
+        assert_says(&shrm_read_error(&dir, &format!("f0_{k}.shrm"), &b), "three numbers in [0.01, 1)");
+    }
+    let b = with_header(&v2, |h| h["view_fresnel_f0"] = serde_json::json!([0.04, 0.5, 0.9]));
+    let p = dir.join("v2_good.shrm");
+    std::fs::write(&p, &b).unwrap();
+    assert_eq!(Shrm::read(&p).unwrap().view_fresnel, Some([0.04, 0.5, 0.9]));
     let mut b = good.clone();
     b[16] = b'[';
     assert_says(&shrm_read_error(&dir, "json.shrm", &b), "not valid JSON");
