@@ -14,7 +14,7 @@
 //! pass's own rate (tracing and SH accumulation) is printed beside it.
 use shlight_geometry::{Backend, LoadOptions, Mesh};
 use shlight_transfer::progress::Silent;
-use shlight_transfer::{bake, BakeOptions, Mode};
+use shlight_transfer::{bake, trace_throughput, BakeOptions, Mode};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -45,6 +45,19 @@ fn main() {
         rayon::current_num_threads(),
         std::fs::read_to_string("/proc/loadavg").unwrap_or_default().split_whitespace().take(3).collect::<Vec<_>>().join(" ")
     );
+    // The backend alone on the bake's rays (every 4th vertex; same batches and query, no SH work).
+    let mut trace_only = vec![0.0f64; modes.len()];
+    if !args.iter().any(|a| a == "--no-trace-only") {
+        for _ in 0..2 {
+            for (i, t) in tracers.iter().enumerate() {
+                let (n, secs) = trace_throughput(&mesh, t.as_ref(), &o, 4).expect("trace throughput");
+                trace_only[i] = trace_only[i].max(n as f64 / secs);
+            }
+        }
+        for (i, m) in modes.iter().enumerate() {
+            println!("trace only {m:>8}: {:.2} M rays/s ({:.2}× {})", trace_only[i] / 1e6, trace_only[i] / trace_only[0], modes[0]);
+        }
+    }
     let mut best: Vec<(f64, f64)> = vec![(f64::INFINITY, f64::INFINITY); modes.len()];
     let mut first: Option<Vec<u8>> = None;
     let mut rays = 0;
@@ -64,10 +77,10 @@ fn main() {
         }
     }
     println!("all {} modes wrote the same .prt bytes", modes.len());
-    println!("| trace mode | bake wall s (best of {rounds}) | effective Mrays/s | diffuse pass Mrays/s | speed-up vs {} |", modes[0]);
-    println!("|---|---|---|---|---|");
+    println!("| trace mode | bake wall s (best of {rounds}) | effective Mrays/s | diffuse pass Mrays/s | trace only Mrays/s | bake speed-up vs {} |", modes[0]);
+    println!("|---|---|---|---|---|---|");
     for (i, m) in modes.iter().enumerate() {
         let (w, d) = best[i];
-        println!("| {m} | {w:.3} | {:.2} | {:.2} | {:.2}× |", rays as f64 / w / 1e6, rays as f64 / d / 1e6, best[0].0 / w);
+        println!("| {m} | {w:.3} | {:.2} | {:.2} | {:.2} | {:.2}× |", rays as f64 / w / 1e6, rays as f64 / d / 1e6, trace_only[i] / 1e6, best[0].0 / w);
     }
 }

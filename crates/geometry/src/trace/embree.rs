@@ -208,56 +208,77 @@ impl EmbreeTracer {
         }
     }
 
-    /// Fill the valid rays of `rays` (at most N) into the lanes of a packet; the others stay
-    /// inactive (`valid` 0). Returns whether any lane is active.
+    /// The order in which the packets take a batch's rays: sorted by the Morton code of their
+    /// directions' octahedral map, so that each packet holds rays of nearby directions (a PRT
+    /// bake's batch is a stratified grid in (radius, angle) order, whose consecutive rays span a
+    /// quarter turn of azimuth). Batches of at most N rays keep their order. Only the speed depends
+    /// on the order: every ray's answer is a function of the ray alone.
+    fn packet_order<const N: usize>(rays: &[Ray], order: &mut Vec<(u32, u32)>) {
+        order.clear();
+        order.extend(rays.iter().enumerate().map(|(i, r)| (if rays.len() > N { direction_key(r.dir) } else { 0 }, i as u32)));
+        if rays.len() > N {
+            order.sort_unstable();
+        }
+    }
+
+    /// Fill the packet with the rays `idx` (at most N); invalid rays stay inactive lanes
+    /// (`valid` 0). Returns whether any lane is active.
     #[inline(always)]
-    fn fill_packet<const N: usize>(rays: &[Ray], p: &mut sys::RTCRayPacket<N>, valid: &mut [i32; N]) -> bool {
+    fn fill_packet<const N: usize>(rays: &[Ray], idx: &[(u32, u32)], p: &mut sys::RTCRayPacket<N>, valid: &mut [i32; N]) -> bool {
         let mut any = false;
-        for (i, r) in rays.iter().enumerate() {
+        for (lane, &(_, i)) in idx.iter().enumerate() {
+            let r = &rays[i as usize];
             if !r.is_valid() {
                 continue;
             }
-            valid[i] = -1;
+            valid[lane] = -1;
             any = true;
-            p.org_x[i] = r.origin[0];
-            p.org_y[i] = r.origin[1];
-            p.org_z[i] = r.origin[2];
-            p.tnear[i] = r.tmin;
-            p.dir_x[i] = r.dir[0];
-            p.dir_y[i] = r.dir[1];
-            p.dir_z[i] = r.dir[2];
-            p.tfar[i] = r.tmax;
+            p.org_x[lane] = r.origin[0];
+            p.org_y[lane] = r.origin[1];
+            p.org_z[lane] = r.origin[2];
+            p.tnear[lane] = r.tmin;
+            p.dir_x[lane] = r.dir[0];
+            p.dir_y[lane] = r.dir[1];
+            p.dir_z[lane] = r.dir[2];
+            p.tfar[lane] = r.tmax;
         }
         any
     }
 
     fn occluded_packets<const N: usize>(&self, rays: &[Ray], out: &mut [bool]) {
-        for (rc, oc) in rays.chunks(N).zip(out.chunks_mut(N)) {
-            let mut p = sys::RTCRayPacket::<N>::zeroed();
-            let mut valid = [0i32; N];
-            if Self::fill_packet(rc, &mut p, &mut valid) {
-                // SAFETY: the scene is committed and lives as long as self; N is 4, 8 or 16.
-                unsafe { sys::occluded_packet(&valid, self.scene, &mut p) };
+        PACKET_ORDER.with_borrow_mut(|order| {
+            Self::packet_order::<N>(rays, order);
+            for idx in order.chunks(N) {
+                let mut p = sys::RTCRayPacket::<N>::zeroed();
+                let mut valid = [0i32; N];
+                if Self::fill_packet(rays, idx, &mut p, &mut valid) {
+                    // SAFETY: the scene is committed and lives as long as self; N is 4, 8 or 16.
+                    unsafe { sys::occluded_packet(&valid, self.scene, &mut p) };
+                }
+                for (lane, &(_, i)) in idx.iter().enumerate() {
+                    out[i as usize] = valid[lane] != 0 && p.tfar[lane] == f32::NEG_INFINITY;
+                }
             }
-            for (i, o) in oc.iter_mut().enumerate() {
-                *o = valid[i] != 0 && p.tfar[i] == f32::NEG_INFINITY;
-            }
-        }
+        });
     }
 
     fn closest_packets<const N: usize>(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
-        for (rc, oc) in rays.chunks(N).zip(out.chunks_mut(N)) {
-            let mut rh = sys::RTCRayHitPacket::<N> { ray: sys::RTCRayPacket::zeroed(), hit: sys::RTCHitPacket::invalid() };
-            let mut valid = [0i32; N];
-            if Self::fill_packet(rc, &mut rh.ray, &mut valid) {
-                // SAFETY: as above.
-                unsafe { sys::intersect_packet(&valid, self.scene, &mut rh) };
+        PACKET_ORDER.with_borrow_mut(|order| {
+            Self::packet_order::<N>(rays, order);
+            for idx in order.chunks(N) {
+                let mut rh = sys::RTCRayHitPacket::<N> { ray: sys::RTCRayPacket::zeroed(), hit: sys::RTCHitPacket::invalid() };
+                let mut valid = [0i32; N];
+                if Self::fill_packet(rays, idx, &mut rh.ray, &mut valid) {
+                    // SAFETY: as above.
+                    unsafe { sys::intersect_packet(&valid, self.scene, &mut rh) };
+                }
+                for (lane, &(_, i)) in idx.iter().enumerate() {
+                    let hit = valid[lane] != 0 && rh.hit.geom_id[lane] != sys::RTC_INVALID_GEOMETRY_ID;
+                    out[i as usize] =
+                        hit.then(|| self.canonical_hit(&rays[i as usize], rh.hit.prim_id[lane], rh.hit.u[lane], rh.hit.v[lane], rh.ray.tfar[lane]));
+                }
             }
-            for (i, o) in oc.iter_mut().enumerate() {
-                let hit = valid[i] != 0 && rh.hit.geom_id[i] != sys::RTC_INVALID_GEOMETRY_ID;
-                *o = hit.then(|| self.canonical_hit(&rc[i], rh.hit.prim_id[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i]));
-            }
-        }
+        });
     }
 
     #[cfg(not(embree4))]
@@ -290,6 +311,34 @@ impl EmbreeTracer {
             }
         });
     }
+}
+
+/// A 32-bit sort key of a direction: the Morton interleave of its octahedral map's two 16-bit
+/// coordinates (nearby directions get nearby keys, except across the map's seams). Non-finite
+/// or zero directions get some key (they are invalid rays and never hit anyway).
+fn direction_key(d: [f32; 3]) -> u32 {
+    let l1 = d[0].abs() + d[1].abs() + d[2].abs();
+    let (mut x, mut y) = (d[0] / l1, d[1] / l1);
+    if d[2] < 0.0 {
+        let (ax, ay) = (x.abs(), y.abs());
+        x = (1.0 - ay).copysign(x);
+        y = (1.0 - ax).copysign(y);
+    }
+    // [−1, 1] → [0, 65535] (NaN → 0 by the saturating cast).
+    let q = |c: f32| ((c * 0.5 + 0.5) * 65535.0) as u32;
+    let spread = |v: u32| {
+        let mut v = v & 0xffff;
+        v = (v | (v << 8)) & 0x00ff_00ff;
+        v = (v | (v << 4)) & 0x0f0f_0f0f;
+        v = (v | (v << 2)) & 0x3333_3333;
+        (v | (v << 1)) & 0x5555_5555
+    };
+    spread(q(x)) | (spread(q(y)) << 1)
+}
+
+thread_local! {
+    /// Per-thread (key, ray index) buffer of the packet queries.
+    static PACKET_ORDER: std::cell::RefCell<Vec<(u32, u32)>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
 #[cfg(not(embree4))]
