@@ -214,8 +214,14 @@ fn canonical_row(layout: Layout, n: usize, b: usize, dirs: &mut [[f64; 3]], wts:
 #[inline]
 fn load_planes(src: &[f32], reversed: bool, off: usize, chunks: usize, buf: &mut [f64]) {
     let buf = &mut buf[..chunks * LANES];
-    buf.fill(0.0);
     let len = src.len() / 3;
+    // Zero the texels not written: before `off` and after `off + len`.
+    for j in (0..off).chain(off + len..chunks * TEX) {
+        let base = (j / TEX) * LANES + j % TEX;
+        for ch in 0..3 {
+            buf[base + TEX * ch] = 0.0;
+        }
+    }
     for (m, px) in src.chunks_exact(3).enumerate() {
         let j = off + if reversed { len - 1 - m } else { m };
         let base = (j / TEX) * LANES + j % TEX;
