@@ -82,10 +82,41 @@ const fn direction_vectors() -> [[u32; BITS]; SOBOL_DIMS as usize] {
     v
 }
 
-static DIRECTIONS: [[u32; BITS]; SOBOL_DIMS as usize] = direction_vectors();
+/// Per dimension, per index byte `b` (0 = least significant) and byte value `v`: the XOR of the
+/// direction vectors `8b + j` for the set bits `j` of `v`. A point is then four look-ups
+/// (`x = T[0][i & 255] ⊕ T[1][(i >> 8) & 255] ⊕ …`) instead of a loop over 32 index bits.
+const fn byte_tables() -> [[[u32; 256]; 4]; SOBOL_DIMS as usize] {
+    let v = direction_vectors();
+    let mut t = [[[0u32; 256]; 4]; SOBOL_DIMS as usize];
+    let mut d = 0;
+    while d < SOBOL_DIMS as usize {
+        let mut b = 0;
+        while b < 4 {
+            let mut x = 0;
+            while x < 256 {
+                let mut acc = 0u32;
+                let mut j = 0;
+                while j < 8 {
+                    if (x >> j) & 1 == 1 {
+                        acc ^= v[d][8 * b + j];
+                    }
+                    j += 1;
+                }
+                t[d][b][x] = acc;
+                x += 1;
+            }
+            b += 1;
+        }
+        d += 1;
+    }
+    t
+}
+
+static BYTE_TABLES: [[[u32; 256]; 4]; SOBOL_DIMS as usize] = byte_tables();
 
 /// Point `index` of the plain Sobol sequence in dimension `dim`, as a 32-bit fraction
-/// (value = result / 2^32), binary index order.
+/// (value = result / 2^32), binary index order: the XOR of the direction vectors of the set bits
+/// of `index` (bit k, least significant first, selects vector k).
 ///
 /// # Panics
 /// If `dim >= SOBOL_DIMS` (use [`sobol_owen`] for any number of dimensions).
@@ -93,21 +124,12 @@ static DIRECTIONS: [[u32; BITS]; SOBOL_DIMS as usize] = direction_vectors();
 pub fn sobol_u32(index: u32, dim: u32) -> u32 {
     assert!(dim < SOBOL_DIMS, "sobol_u32: dimension {dim} >= {SOBOL_DIMS}");
     if dim == 0 {
+        // Direction vector k is 2^(31-k): the van der Corput radical inverse.
         return index.reverse_bits();
     }
-    let v = &DIRECTIONS[dim as usize];
-    let mut x = 0u32;
-    let mut i = index;
-    let mut k = 0;
-    while i != 0 {
-        // Bit k of the index (least significant first) selects direction vector k.
-        if i & 1 == 1 {
-            x ^= v[k];
-        }
-        i >>= 1;
-        k += 1;
-    }
-    x
+    let t = &BYTE_TABLES[dim as usize];
+    let i = index as usize;
+    t[0][i & 255] ^ t[1][(i >> 8) & 255] ^ t[2][(i >> 16) & 255] ^ t[3][i >> 24]
 }
 
 /// A 32-bit integer hash with full avalanche (Chris Wellons' "lowbias32").
@@ -145,19 +167,57 @@ fn lk_permutation(mut x: u32, seed: u32) -> u32 {
 /// Burley's "shuffle": it maps each aligned block of 2^k indices onto an aligned block of 2^k.
 #[inline]
 pub fn owen_scramble(x: u32, seed: u32) -> u32 {
-    lk_permutation(x.reverse_bits(), hash_u32(seed)).reverse_bits()
+    owen_scramble_hashed(x, hash_u32(seed))
+}
+
+/// [`owen_scramble`] with the seed already hashed.
+#[inline]
+fn owen_scramble_hashed(x: u32, hashed_seed: u32) -> u32 {
+    lk_permutation(x.reverse_bits(), hashed_seed).reverse_bits()
+}
+
+/// One pair of the padded sampler under one seed, its three scrambles hashed once: for callers
+/// that draw many samples of the same pair and seed (a renderer's pixel), so that a point costs
+/// three scrambles and four table look-ups. `SobolPair::new(pair, seed).point(i)` is
+/// [`sobol_owen_2d`]`(i, pair, seed)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SobolPair {
+    /// Hashed seeds of the index shuffle and of the two components' value scrambles.
+    shuffle: u32,
+    x: u32,
+    y: u32,
+}
+
+impl SobolPair {
+    pub fn new(pair: u32, seed: u32) -> SobolPair {
+        let base = pair.wrapping_mul(3);
+        SobolPair {
+            shuffle: hash_u32(derive_seed(seed, base)),
+            x: hash_u32(derive_seed(seed, base.wrapping_add(1))),
+            y: hash_u32(derive_seed(seed, base.wrapping_add(2))),
+        }
+    }
+
+    /// Point `index` as 32-bit fractions.
+    #[inline]
+    pub fn point_u32(&self, index: u32) -> [u32; 2] {
+        let shuffled = owen_scramble_hashed(index, self.shuffle);
+        [owen_scramble_hashed(sobol_u32(shuffled, 0), self.x), owen_scramble_hashed(sobol_u32(shuffled, 1), self.y)]
+    }
+
+    /// Point `index` in [0, 1)², f64.
+    #[inline]
+    pub fn point(&self, index: u32) -> [f64; 2] {
+        let [a, b] = self.point_u32(index);
+        [a as f64 * INV_2_32, b as f64 * INV_2_32]
+    }
 }
 
 /// Both components of pair `pair` (dimensions `2·pair` and `2·pair + 1`) of the padded
 /// Owen-scrambled Sobol sampler, as 32-bit fractions.
 #[inline]
 pub fn sobol_owen_2d_u32(index: u32, pair: u32, seed: u32) -> [u32; 2] {
-    let base = pair.wrapping_mul(3);
-    let shuffled = owen_scramble(index, derive_seed(seed, base));
-    [
-        owen_scramble(sobol_u32(shuffled, 0), derive_seed(seed, base.wrapping_add(1))),
-        owen_scramble(sobol_u32(shuffled, 1), derive_seed(seed, base.wrapping_add(2))),
-    ]
+    SobolPair::new(pair, seed).point_u32(index)
 }
 
 /// 2^-32: a 32-bit fraction to [0, 1) in f64 exactly.
@@ -259,6 +319,19 @@ mod tests {
                 !std::mem::replace(&mut seen[cell], true)
             })
         })
+    }
+
+    #[test]
+    fn table_lookup_is_the_xor_of_the_direction_vectors() {
+        let v = direction_vectors();
+        let mut rng = Rng::new(5);
+        for _ in 0..2000 {
+            let i = rng.next_u64() as u32;
+            for d in 0..SOBOL_DIMS {
+                let x = (0..32).filter(|k| (i >> k) & 1 == 1).fold(0u32, |x, k| x ^ v[d as usize][k]);
+                assert_eq!(sobol_u32(i, d), x, "index {i}, dim {d}");
+            }
+        }
     }
 
     #[test]
