@@ -84,9 +84,13 @@ struct BuildArgs {
     /// most EPSILON and the largest error at most EPSILON/3 of the map's peak, as estimated from
     /// this lighting's coefficients and the BRDF's up to view degree 16 (the lighting and the
     /// view truncation and the grid's interpolation), and the relative RMS error at most
-    /// 2·EPSILON/3. View degrees above 16 are not in the estimate: GGX, Beckmann and Blinn–Phong
-    /// in the reflection frame still miss the target by that (measured: docs/glossy.md,
-    /// "Default accuracy"; the build then warns).
+    /// 2·EPSILON/3. View degrees above 16 are not in the estimate: GGX and Beckmann (and
+    /// Blinn–Phong in the reflection frame) still miss the largest-error target by that: at the
+    /// default 0.03, GGX/Beckmann maps (which factor Schlick's F(N·V) out of the view series)
+    /// meet the 3 % mean at alpha 0.3–0.5, not at 0.1 (2.4–7.3 %), and their largest error is
+    /// 3.7–31 % of the peak on the lat-long Grace probe and 25–80 % on probes with small bright
+    /// sources, at grazing views (measured: docs/glossy.md, "Default accuracy"; the build then
+    /// warns).
     #[arg(long, default_value_t = shlight_glossy::brdf_sh::DEFAULT_EPSILON)]
     epsilon: f64,
     /// Storage budget of an automatically chosen map, in MiB (when ε cannot be met within it,
