@@ -48,8 +48,8 @@ pub enum MethodArg {
 /// k/(M−1), α = roughness²; mip 0 is the map itself), the DFG table (A, B for F0·A + B with
 /// Smith's height-correlated G; texel (i, j) at n·v = (i+½)/W, roughness = (j+½)/H) and the
 /// irradiance SH (irradiance.json, E_lm = Â_l L_lm, lmax 2). Blurry mips come from the map's SH
-/// convolved with the lobe (frequency space), sharp ones from a filtered quadrature of the lobe;
-/// each mip's choice and time are printed to stderr. Faces are +X −X +Y −Y +Z −Z in the
+/// convolved with the lobe (frequency space), sharp ones from a filtered quadrature of the lobe's
+/// core with its tail in SH; each mip's choice and time are printed to stderr. Faces are +X −X +Y −Y +Z −Z in the
 /// OpenGL/KTX orientation in shlight's frame, except in the glTF document (see docs/formats.md,
 /// "Image-based lighting").
 #[derive(clap::Args)]
