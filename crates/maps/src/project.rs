@@ -3,8 +3,12 @@
 //! [`crate::solid_angle`].
 //!
 //! Two implementations, tested to agree to rounding:
-//! * **per texel** (every layout): for each row, the texels' directions and weights are
-//!   computed, the basis is evaluated for a chunk of 64 texels at a time into a small buffer
+//! * **per texel** (every layout): for cube and disc maps (crosses, faces, angular, mirror
+//!   ball) the geometry of one canonical face or disc quadrant is shared by symmetry between the
+//!   six faces and a texel's four mirror images, whose radiances are folded into one sum per
+//!   parity class before a vectorized f64 dot product with the row's basis table (see
+//!   `project_symmetric`); for lat-long maps, for each row, the texels' directions and weights
+//!   are computed, the basis is evaluated for a chunk of 64 texels at a time into a small buffer
 //!   (`shlight_sh::eval_basis_batch_serial`, which picks the generated fast path for small lmax),
 //!   and accumulated into the thread's coefficients at once — no per-texel basis array.
 //! * **separable lat-long** (the default for lat-long maps): along a row of a lat-long map the
