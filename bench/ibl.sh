@@ -15,11 +15,11 @@
 # With BASELINE=PATH (another build of shlight, e.g. an older commit) its default runs in the same
 # hyperfine as one more command. Run from the repository root:
 #   bash bench/ibl.sh [MAP] [FIS_SAMPLES] [FIS_SOURCE] [RUNS]
-# Defaults: data/probes/probulator_grace_latlong.hdr, 131072,32768, 1024, 1. Writes
+# Defaults: data/probes/probulator_grace_latlong.hdr, 131072, 1024, 1 (about half an hour). Writes
 # target/ibl-bench.md (and the load before and after in target/ibl-bench-load.txt).
 set -euo pipefail
 MAP=${1:-data/probes/probulator_grace_latlong.hdr}
-FIS=${2:-131072,32768}
+FIS=${2:-131072}
 FIS_SOURCE=${3:-1024}
 RUNS=${4:-1}
 # SHLIGHT=PATH: time that binary instead of building target/release/shlight.
