@@ -122,3 +122,68 @@ fn the_old_energy_orders_are_too_low_per_direction() {
     assert!(d.mean_relative > DEFAULT_EPSILON, "P_L {energy_l}: {d:?}");
     assert!(auto.lmax > energy_l + 5, "{auto:?}");
 }
+
+#[test]
+fn ggx_fresnel_view_factor_is_exact_and_shrinks_the_view_truncation() {
+    // GGX α = 0.3, F0 = 0.04 under the probe projected to l = 20 and sampled band-limited (the
+    // brute force sees exactly that lighting: what is left is the view truncation at P_B = 16).
+    // The same exact series (no grid) with and without the Fresnel view factor F(N·V) (the
+    // factored coefficients times F at the look-up, as `Shrm::shade`; the plain 3-D quadrature),
+    // at 400 (R, V) pairs drawn as the estimate draws them. The factor comes out of the lighting
+    // integral exactly, so it can only change the truncation; measured (docs/glossy.md, "The
+    // Fresnel view factor"; here 6.0 % and 2.2 % of the peak against 9.2 % and 4.2 %): the
+    // factored mean and largest error are well below the plain ones.
+    use shlight_glossy::brdf_sh::{quadrature, QuadratureRule};
+    use shlight_glossy::shrm::exact_shade;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes/probulator_grace_latlong.hdr");
+    let map = shlight_maps::load::load_map(&path, None).unwrap();
+    let light = project(&map, &ProjectOptions::new(20)).unwrap();
+    let env = Environment::from_coeffs(&light, 48).unwrap();
+    let brdf = Brdf::parse("ggx:alpha=0.3").unwrap();
+    assert_eq!(brdf.view_fresnel(), Some([0.04; 3]));
+    let (pl, pb) = (20, 16);
+    let factored = coefficients(&brdf, pl, pb).unwrap();
+    assert_eq!(factored.view_fresnel(), Some([0.04; 3]));
+    let plain = quadrature(&brdf, pl, pb, &QuadratureRule::for_brdf(&brdf, pl, pb));
+    assert_eq!(plain.view_fresnel(), None);
+    let mut rng = shlight_sh::rng::Rng::new(78);
+    let pairs: Vec<([f64; 3], [f64; 3])> = fibonacci_directions(400)
+        .into_iter()
+        .map(|r| {
+            let (_, _, x, y) = shlight_glossy::shrm::axis_frame(r);
+            let mu = 2.0 * rng.next_f64() - 1.0;
+            let ph = 2.0 * std::f64::consts::PI * rng.next_f64();
+            let st = (1.0 - mu * mu).max(0.0).sqrt();
+            let v: [f64; 3] = std::array::from_fn(|i| st * ph.cos() * x[i] + st * ph.sin() * y[i] + mu * r[i]);
+            let h: [f64; 3] = std::array::from_fn(|i| r[i] + v[i]);
+            let l = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+            (h.map(|c| c / l), v)
+        })
+        .collect();
+    let want: Vec<f64> = brute_force_many(&brdf, &env, &pairs).iter().map(|v| lum(v)).collect();
+    let peak = want.iter().fold(0.0f64, |a, b| a.max(*b));
+    let measure = |co: &shlight_glossy::BrdfCoeffs| -> (f64, f64) {
+        let (mut mean, mut max) = (0.0, 0.0f64);
+        for ((n, v), w) in pairs.iter().zip(&want) {
+            let got = lum(&exact_shade(&light, co, brdf.frame(), pl, pb, *n, *v).unwrap()).max(0.0);
+            let d = (got - w).abs();
+            mean += d / w.max(RELATIVE_FLOOR * peak);
+            max = max.max(d);
+        }
+        (mean / pairs.len() as f64, max / peak)
+    };
+    let (mf, xf) = measure(&factored);
+    let (mp, xp) = measure(&plain);
+    eprintln!("GGX α 0.3 at (P_L {pl}, P_B {pb}), band-limited light: with the view factor mean {mf:.4} max/peak {xf:.4}; without {mp:.4}, {xp:.4}");
+    assert!(mf < 0.8 * mp && xf < 0.7 * xp, "factored {mf:.4}/{xf:.4}, plain {mp:.4}/{xp:.4}");
+    // And the map does what the exact series does: Shrm::shade carries F (a small grid).
+    let m = build(&light, &brdf, &factored, pl, pb, 24).unwrap();
+    assert_eq!(m.view_fresnel, Some([0.04; 3]));
+    let back = shlight_glossy::Shrm::from_bytes(&m.to_bytes(), Path::new("g.shrm")).unwrap();
+    assert_eq!(back, m, "a version 2 file round-trips");
+    let mut o = [0.0; 3];
+    let (n, v) = pairs[7];
+    m.shade_signed_into(n, v, &mut o);
+    let e = exact_shade(&light, &factored, brdf.frame(), pl, pb, n, v).unwrap();
+    assert!((lum(&o) - lum(&e)).abs() < 0.02 * peak, "map {} exact {}", lum(&o), lum(&e));
+}
