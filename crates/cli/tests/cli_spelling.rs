@@ -257,10 +257,12 @@ fn every_first_example_runs_from_the_repository_root() {
         let dir = base.join(format!("{i}"));
         std::fs::create_dir_all(&dir).unwrap();
         std::os::unix::fs::symlink(root.join("data"), dir.join("data")).unwrap();
+        let t = std::time::Instant::now();
         for line in &lines[..=k] {
             let o = std::process::Command::new("sh").arg("-c").arg(line).current_dir(&dir).env("PATH", &path).output().unwrap();
             assert!(o.status.success(), "{cmd_path}: `{line}` failed: {}", String::from_utf8_lossy(&o.stderr));
         }
+        eprintln!("{cmd_path}: {:.2} s", t.elapsed().as_secs_f64());
         ran += 1;
     }
     assert!(ran >= 20, "only {ran} commands checked");

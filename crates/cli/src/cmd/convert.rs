@@ -14,7 +14,7 @@ use std::path::PathBuf;
 /// footprint, each a bilinear look-up in the source, so the map's integral (and its SH
 /// projection) is kept. Cube layouts look up within faces (clamped at face edges).
 #[derive(clap::Args)]
-#[command(after_help = "Examples (from the repository root):\n  shlight convert data/probes/grace_cross.hdr --to latlong --size 512x256 -o grace_latlong.exr\n  \
+#[command(after_help = "Examples (from the repository root):\n  shlight convert data/probes/grace_cross.hdr --to latlong --size 256x128 -o grace_latlong.exr\n  \
 shlight convert data/probes/grace_probe.hdr --to latlong --size 1024x512 -o grace_latlong.exr\n  \
 shlight convert data/probes/grace_cross.hdr --to faces --size 256 -o grace_{face}.hdr\n  \
 shlight convert env.exr --to vcross --size 256 -o env_cross.png --exposure -2 --tone-map aces")]

@@ -67,8 +67,8 @@ pub fn write_map(map: &EnvMap, path: &Path, opts: &ImageOutput) -> Result<()> {
 /// measured on the output grid and on the source's texels. Without it, a negative fraction above
 /// zero is reported on stderr.
 #[derive(clap::Args)]
-#[command(after_help = "Examples (from the repository root):\n  shlight project data/probes/grace_probe.hdr --lmax 8 -o grace.json\n  \
-shlight reconstruct grace.json --to latlong --size 256x128 --compare data/probes/grace_probe.hdr -o grace_sh.exr\n  \
+#[command(after_help = "Examples (from the repository root):\n  shlight project data/probes/probulator_grace_latlong.hdr --lmax 8 -o grace.json\n  \
+shlight reconstruct grace.json --to latlong --size 128x64 --compare data/probes/probulator_grace_latlong.hdr -o grace_sh.exr\n  \
 shlight reconstruct grace.json --to latlong --size 512x256 -o grace_sh.exr\n  \
 shlight reconstruct grace.json --to angular --size 512 --window dering -o grace_sh.png --exposure -3 \\\n      --compare data/probes/grace_probe.hdr\n  \
 shlight reconstruct sky.json --to faces --size 64 -o sky_sh_{face}.hdr")]

@@ -115,7 +115,7 @@ struct BuildArgs {
 /// Evaluate a reflection map at (normal, view) pairs; prints JSON. With --brute-force MAP, also
 /// the brute-force value of the same BRDF under that map, and the relative difference.
 #[derive(clap::Args)]
-#[command(after_help = "Example (from the repository root):\n  shlight shrm build data/probes/probulator_grace_latlong.hdr --brdf ggx:alpha=0.3 -o ggx.shrm\n  shlight shrm eval ggx.shrm --normal 0,0,1 --view 0.3,0,1 --normal 0,1,0 --view 0,1,1")]
+#[command(after_help = "Example (from the repository root):\n  shlight shrm build data/probes/probulator_grace_latlong.hdr --brdf phong:s=32 -o phong32.shrm\n  shlight shrm eval phong32.shrm --normal 0,0,1 --view 0.3,0,1 --normal 0,1,0 --view 0,1,1")]
 struct EvalArgs {
     /// The .shrm file.
     shrm: PathBuf,
