@@ -288,12 +288,16 @@ fn measure_methods() {
     for source in [128usize, 256] {
         show(&format!("auto, source cube {source}"), chain_errors_with(Choice::Auto, |o| o.source_size = source));
     }
+    // The sampler from a source cube twice the input's resolution (64² by default here): from
+    // the default cube it stalls near 0.7 % (docs/formats.md).
+    let source = 128usize;
     for samples in [8192u32, 32768, 131072] {
-        for source in [128usize] {
-            for bias in [1.0, 0.0] {
-                show(&format!("K&C sampling {samples}, bias {bias}, source cube {source}"), chain_errors_with(Choice::Sampling, |o| { o.samples = samples; o.lod_bias = bias; o.source_size = source; }));
-            }
+        for bias in [1.0, 0.0] {
+            show(&format!("K&C sampling {samples}, bias {bias}, source cube {source}"), chain_errors_with(Choice::Sampling, |o| { o.samples = samples; o.lod_bias = bias; o.source_size = source; }));
         }
+    }
+    for samples in [32768u32, 131072] {
+        show(&format!("K&C sampling {samples}, bias 1"), chain_errors_with(Choice::Sampling, |o| o.samples = samples));
     }
     for samples in [128u32, 512, 2048] {
         show(&format!("K&C sampling {samples}, bias 1"), chain_errors_with(Choice::Sampling, |o| o.samples = samples));
