@@ -3,12 +3,13 @@
 //! traversal meets first, which differs between Embree's single-ray and packet kernels (1 ray in
 //! 4.6 M of the full bunny's bake, more for rays aimed at vertices). The Embree backend settles
 //! every hit within [`NEAR_EDGE`] (barycentric) of an edge by one rule, so that every trace mode
-//! reports the same hit: among the triangles around the hit triangle's three corners, in
-//! ascending index order, the first that shlight's watertight test ([`ShearedRay::intersect`])
-//! accepts for the ray, with that test's `t`, `u`, `v`.
+//! reports the same hit: among the triangles around the hit triangle's three corners that
+//! shlight's watertight test ([`ShearedRay::intersect`]) accepts for the ray, the nearest (the
+//! lowest index among equal `t`), with that test's `t`, `u`, `v`.
 //!
 //! The rule does not depend on which triangle the backend reported: the triangle it picks contains
-//! the hit point, which lies next to an edge or vertex that both candidates' corner fans share.
+//! the hit point, which lies next to an edge or vertex that both candidates' corner fans share
+//! (a candidate nearer than the true closest hit would have been the backend's closest hit).
 //! Triangles meet at a point when their corners have bit-identical positions (−0 = +0), so an
 //! unwelded mesh's seams count as shared too.
 use super::tri::ShearedRay;
@@ -80,9 +81,13 @@ impl Incidence {
         let mut candidates: Vec<u32> = tri.iter().flat_map(|&v| self.around(v).iter().copied()).collect();
         candidates.sort_unstable();
         candidates.dedup();
-        candidates.into_iter().find_map(|t| {
+        // The nearest accepted candidate, the lowest index among equal t (candidates ascend).
+        candidates.into_iter().fold(None, |best: Option<Hit>, t| {
             let [a, b, c] = &corners[t as usize];
-            sheared.intersect(a, b, c, ray.tmin, ray.tmax).map(|(tt, u, v)| Hit { triangle: t, u, v, t: tt })
+            match sheared.intersect(a, b, c, ray.tmin, ray.tmax) {
+                Some((tt, u, v)) if best.is_none_or(|h| tt < h.t) => Some(Hit { triangle: t, u, v, t: tt }),
+                _ => best,
+            }
         })
     }
 }

@@ -161,8 +161,8 @@ impl EmbreeTracer {
     /// report as a hit).
     ///
     ///
-    /// A hit within [`NEAR_EDGE`] of an edge is settled by the rule of trace/edges.rs (the
-    /// lowest-index triangle around the corners that the watertight test accepts), since which of
+    /// A hit within [`NEAR_EDGE`] of an edge is settled by the rule of trace/edges.rs (the nearest
+    /// triangle around the corners that the watertight test accepts), since which of
     /// the triangles there Embree reports depends on its traversal order.
     #[inline]
     fn canonical_hit(&self, ray: &Ray, triangle: u32, u: f32, v: f32, t: f32) -> Hit {
