@@ -1,6 +1,6 @@
 //! The PRT bake's effective ray rate in every trace mode of a backend (BENCHMARKS.md, "PRT bake:
 //! packets and sample sets (issue 17, part 2)"): the same bake (default: the full bunny,
-//! interreflected, 3 bounces, lmax 4, 1024 stratified samples, black back faces as in issue 17's
+//! interreflected, 3 bounces, lmax 4, 1024 stratified samples, black back faces, as in issue 17's
 //! figure) with single rays, packets of 4/8/16 and one coherent stream, in rounds that alternate
 //! the modes so that load changes on a shared machine hit all of them alike. Each mode's figure is
 //! its best round. Every mode's `.prt` must equal the single-ray one byte for byte (checked).
@@ -14,7 +14,7 @@
 //! pass's own rate (tracing and SH accumulation) is printed beside it.
 use shlight_geometry::{Backend, LoadOptions, Mesh};
 use shlight_transfer::progress::Silent;
-use shlight_transfer::{bake, trace_throughput, BakeOptions, Mode};
+use shlight_transfer::{bake, trace_throughput, BakeOptions, Mode, Sampler};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -33,7 +33,7 @@ fn main() {
     let backend: Backend = arg::<String>(&args, "--backend", Backend::default().name().into()).parse().expect("--backend");
     let mesh = Mesh::load(&mesh_path, &LoadOptions::default()).unwrap_or_else(|e| panic!("{e}"));
     let tracers: Vec<_> = modes.iter().map(|m| mesh.tracer_with(backend, m.parse().expect("--modes: single, packet4, packet8, packet16, stream")).expect("tracer")).collect();
-    let o = BakeOptions { lmax: 4, mode, bounces, samples, seed: 1, ..Default::default() };
+    let o = BakeOptions { lmax: 4, mode, bounces, samples, seed: 1, sampler: Sampler::Stratified, ..Default::default() };
     println!(
         "{}: {} vertices, {} triangles; {} {}, {} bounces, lmax 4, {samples} samples; {} threads; load average {}",
         mesh_path.display(),

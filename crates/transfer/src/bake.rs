@@ -5,8 +5,8 @@
 //! For vertex p (position P, unit normal N, albedo ρ per channel) and a sample set `{(s_k, w_k)}`:
 //!
 //! * **Shadowed** `T_i = (ρ/π) ∫ V(s) max(N·s,0) y_i(s) ds ≈ (ρ/π) Σ_k w_k V(s_k) y_i(s_k)`.
-//!   With the default stratified cosine-weighted set, `w_k = π/N_s` (the cosine is in the
-//!   density), so `T_i = (ρ/N_s) Σ_k V(s_k) y_i(s_k)`; with a caller's quadrature rule (weights
+//!   With the cosine-weighted sets (Owen-scrambled Sobol, the default, or stratified),
+//!   `w_k = π/N_s` (the cosine is in the density), so `T_i = (ρ/N_s) Σ_k V(s_k) y_i(s_k)`; with a caller's quadrature rule (weights
 //!   `ω_k` over the sphere), `w_k = ω_k max(N·s_k, 0)`. This is the brief's
 //!   `(ρ/π)(4π/N_s) max(N·s,0)` estimator with the cosine importance-sampled.
 //! * **Interreflected**: `T = T⁰ + T¹ + … + T^B`, `T⁰` the shadowed transfer, and bounce b
@@ -65,8 +65,8 @@ pub enum Albedo {
     Constant(Vec<f32>),
 }
 
-/// The direction sets.
-#[derive(Clone, Debug)]
+/// The direction sets. The default is [`Sampler::Sobol`].
+#[derive(Clone, Debug, Default)]
 pub enum Sampler {
     /// Stratified, seeded: cosine-weighted over the normal's hemisphere (diffuse), uniform over
     /// the sphere (glossy); see [`crate::sampling`].
@@ -74,6 +74,7 @@ pub enum Sampler {
     /// Owen-scrambled Sobol points per vertex (the same two maps and weights as
     /// [`Sampler::Stratified`], the scramble seeded from the same per-vertex streams); see
     /// [`crate::sampling`]. Written as sampler 2 in the `.prt` header.
+    #[default]
     Sobol,
     /// The same caller-given rule (directions and solid-angle weights summing to 4π, e.g. a
     /// Gauss–Legendre product rule) at every vertex, for both passes. `samples` is ignored.
@@ -108,6 +109,9 @@ pub struct BakeOptions {
     pub backfaces: BackFaces,
 }
 
+/// Diffuse rays per vertex of [`BakeOptions::default`] (with [`Sampler::Sobol`]).
+pub const DEFAULT_SAMPLES: usize = 192;
+
 /// Salt of the back sides' direction streams (two-sided bakes).
 pub const BACK_STREAM_SALT: u64 = 0xB5C4_F00D_2E1D_ED00;
 
@@ -117,12 +121,14 @@ impl Default for BakeOptions {
             lmax: 4,
             mode: Mode::Shadowed,
             bounces: 0,
-            samples: 256,
+            // Owen-scrambled Sobol at 192 rays reaches a lower transfer error than the stratified
+            // set at 256, the default before it (BENCHMARKS.md, "PRT bake: packets and sample sets").
+            samples: DEFAULT_SAMPLES,
             glossy: false,
             glossy_samples: None,
             albedo: Albedo::Constant(vec![1.0]),
             seed: 1,
-            sampler: Sampler::Stratified,
+            sampler: Sampler::Sobol,
             ray_offset: None,
             keep_bounces: false,
             welded: false,
