@@ -5,14 +5,13 @@ use anyhow::{anyhow, Context, Result};
 use shlight_sh::{eval_basis, normalize_dir, num_coeffs, MAX_LMAX};
 use std::path::PathBuf;
 
+/// The largest `--dirs` file read (256 MiB: some 10 million directions as text).
+const MAX_DIRECTIONS_FILE_BYTES: u64 = 256 << 20;
+
 /// Evaluate the real SH basis (no Condon–Shortley phase, index l(l+1)+m) at directions.
 ///
 /// Prints {"lmax": L, "values": [[...], ...]}: one row of (lmax+1)² values per direction, in
 /// index order. Directions are normalized; zero, NaN and infinite directions are rejected.
-
-/// The largest `--dirs` file read (256 MiB: some 10 million directions as text).
-const MAX_DIRECTIONS_FILE_BYTES: u64 = 256 << 20;
-
 #[derive(clap::Args)]
 #[command(after_help = "Examples (from the repository root):\n  shlight basis --lmax 2 --dir 0,1,0 --dir=-1,0,0.5\n  shlight basis --lmax 8 --dirs dirs.txt -o values.json")]
 pub struct Args {
