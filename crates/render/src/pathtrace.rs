@@ -53,7 +53,7 @@ use rayon::prelude::*;
 use shlight_geometry::{spawn_ray, Hit, Ray};
 use shlight_maps::Image;
 use shlight_sh::rng::Rng;
-use shlight_sh::sobol::sobol_owen_2d;
+use shlight_sh::sobol::SobolPair;
 use shlight_transfer::sampling::tangent_frame;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
@@ -114,7 +114,7 @@ impl PathStats {
 /// Importance sampling of an environment: a piecewise-constant density over a lat-long grid of
 /// cells (`2n × n`, the project's lat-long frame: row 0 at +y, azimuth `a = atan2(x, −z)`), each
 /// cell's probability `0.9 · Y_cell Ω_cell / Σ Y Ω + 0.1 · Ω_cell / 4π` with `Y_cell` the mean
-/// luminance magnitude of 4×4 looks inside the cell (the uniform part keeps the density positive
+/// luminance magnitude of 4×4 (fine tables: 2×2) looks inside the cell (the uniform part keeps the density positive
 /// everywhere, so the estimator stays unbiased wherever the tabulation misses light). Directions
 /// are uniform in solid angle inside the chosen cell.
 #[derive(Clone, Debug)]
@@ -136,6 +136,27 @@ const SUB: usize = 4;
 impl EnvSampler {
     /// Tabulate `env` on `2n × n` cells.
     pub fn new(env: &Environment, n: usize) -> EnvSampler {
+        Self::with_looks(env, n, SUB, 0.1)
+    }
+
+    /// The tabulation [`path_trace`] uses: [`ENV_SAMPLER_ROWS`] rows (4×4 looks per cell) for SH
+    /// light (smooth); for a map about one cell per texel, `n = √(texels / 2)` rows clamped to
+    /// [`ENV_SAMPLER_ROWS`] … [`ENV_SAMPLER_MAX_ROWS`] (2×2 looks per cell), so that a small
+    /// bright source (a window of a light probe) is sampled in proportion to its own texels.
+    /// Measured on the bunny under Grace (1024×512 lat-long, 64 spp, 2 bounces): 512 rows have
+    /// 0.65× the variance per pixel of 128.
+    pub fn for_environment(env: &Environment) -> EnvSampler {
+        match env {
+            Environment::Map { map, .. } => {
+                let rows = ((map.texel_count() as f64 / 2.0).sqrt() as usize).clamp(ENV_SAMPLER_ROWS, ENV_SAMPLER_MAX_ROWS);
+                Self::with_looks(env, rows, if rows > ENV_SAMPLER_ROWS { 2 } else { SUB }, 0.1)
+            }
+            Environment::Sh(_) => Self::new(env, ENV_SAMPLER_ROWS),
+        }
+    }
+
+    /// `2n × n` cells, `sub × sub` looks per cell, a fraction `uniform` of uniform density.
+    fn with_looks(env: &Environment, n: usize, sub: usize, uniform: f64) -> EnvSampler {
         let (w, h) = (2 * n.max(1), n.max(1));
         let cos_edge: Vec<f64> = (0..=h).map(|i| (std::f64::consts::PI * i as f64 / h as f64).cos()).collect();
         let dphi = 2.0 * std::f64::consts::PI / w as f64;
@@ -143,22 +164,22 @@ impl EnvSampler {
             .into_par_iter()
             .map(|i| {
                 let omega = dphi * (cos_edge[i] - cos_edge[i + 1]);
-                let mut dirs = Vec::with_capacity(w * SUB * SUB);
+                let mut dirs = Vec::with_capacity(w * sub * sub);
                 for j in 0..w {
-                    for si in 0..SUB {
-                        for sj in 0..SUB {
-                            let p = std::f64::consts::PI * (i as f64 + (si as f64 + 0.5) / SUB as f64) / h as f64;
-                            let a = std::f64::consts::PI * (2.0 * (j as f64 + (sj as f64 + 0.5) / SUB as f64) / w as f64 - 1.0);
+                    for si in 0..sub {
+                        for sj in 0..sub {
+                            let p = std::f64::consts::PI * (i as f64 + (si as f64 + 0.5) / sub as f64) / h as f64;
+                            let a = std::f64::consts::PI * (2.0 * (j as f64 + (sj as f64 + 0.5) / sub as f64) / w as f64 - 1.0);
                             dirs.push([(p.sin() * a.sin()) as f32, p.cos() as f32, (-p.sin() * a.cos()) as f32]);
                         }
                     }
                 }
                 let (mut y, mut rad) = (Vec::new(), Vec::new());
                 env.radiance_batch(&dirs, &mut y, &mut rad);
-                rad.chunks_exact(SUB * SUB)
+                rad.chunks_exact(sub * sub)
                     .map(|c| {
                         let m: f64 = c.iter().map(|r| (0.2126 * r[0] as f64 + 0.7152 * r[1] as f64 + 0.0722 * r[2] as f64).abs()).sum::<f64>();
-                        let m = m / (SUB * SUB) as f64;
+                        let m = m / (sub * sub) as f64;
                         if m.is_finite() { m * omega } else { 0.0 }
                     })
                     .collect()
@@ -171,7 +192,7 @@ impl EnvSampler {
             for &v in r {
                 let light = if total > 0.0 { v / total } else { 0.0 };
                 let uni = omega / (4.0 * std::f64::consts::PI);
-                cell_p.push(if total > 0.0 { 0.9 * light + 0.1 * uni } else { uni });
+                cell_p.push(if total > 0.0 { (1.0 - uniform) * light + uniform * uni } else { uni });
             }
         }
         let mut row_cdf = vec![0.0; h + 1];
@@ -229,8 +250,11 @@ impl EnvSampler {
     }
 }
 
-/// Rows of the environment tabulation [`path_trace`] builds for [`Sampling::Mis`].
+/// Rows of the environment tabulation [`path_trace`] builds for [`Sampling::Mis`] under SH light,
+/// and the fewest for a map ([`EnvSampler::for_environment`]).
 pub const ENV_SAMPLER_ROWS: usize = 128;
+/// The most rows of a map's tabulation (1024 × 512 cells, 8 MB of tables).
+pub const ENV_SAMPLER_MAX_ROWS: usize = 512;
 
 /// Pixels per parallel task.
 const PIXELS_PER_TASK: usize = 16;
@@ -239,8 +263,6 @@ struct PathState {
     slot: u32,
     /// The sample's number within its pixel: its point of the Sobol sequence.
     sample: u32,
-    /// The pixel's scrambling seed ([`pixel_seed`]).
-    seed: u32,
     throughput: [f32; 3],
     p: [f32; 3],
     n: [f32; 3],
@@ -268,10 +290,12 @@ pub fn pixel_seed(seed: u64, k: usize) -> u32 {
 }
 
 impl PathState {
-    /// The pair of uniform numbers of this sample for `what` at vertex `depth`.
+    /// The pair of uniform numbers of this sample for `what` at vertex `depth`; `pairs` holds
+    /// each pixel's [`SobolPair`]s (`pairs_per_pixel` of them, scrambled by [`pixel_seed`]).
     #[inline]
-    fn uniforms(&self, depth: usize, what: PairUse) -> (f64, f64) {
-        let [a, b] = sobol_owen_2d(self.sample, depth as u32 * PAIRS_PER_VERTEX + what as u32, self.seed);
+    fn uniforms(&self, pairs: &[SobolPair], pairs_per_pixel: usize, depth: usize, what: PairUse) -> (f64, f64) {
+        let p = &pairs[self.slot as usize * pairs_per_pixel + depth * PAIRS_PER_VERTEX as usize + what as usize];
+        let [a, b] = p.point(self.sample);
         (a, b)
     }
 }
@@ -415,7 +439,7 @@ fn trace(
     }
     let t0 = Instant::now();
     let sampler = match o.sampling {
-        Sampling::Mis => Some(EnvSampler::new(env, ENV_SAMPLER_ROWS)),
+        Sampling::Mis => Some(EnvSampler::for_environment(env)),
         Sampling::Cosine => None,
     };
     let pixels: Vec<usize> = (0..hits.hits.len()).filter(|&k| hits.hits[k].is_some_and(|h| hits.shades(&h))).collect();
@@ -435,10 +459,13 @@ fn trace(
             }
             let mut acc = vec![[0.0f64; 3]; chunk.len()];
             let mut paths: Vec<PathState> = Vec::with_capacity(chunk.len() * o.spp);
+            let pairs_per_pixel = (o.bounces + 1) * PAIRS_PER_VERTEX as usize;
+            let mut pairs: Vec<SobolPair> = Vec::with_capacity(chunk.len() * pairs_per_pixel);
             for (slot, &k) in chunk.iter().enumerate() {
                 let h = hits.hits[k].expect("shaded hits only");
                 let alb = albedo.at(mesh.triangles[h.triangle as usize], h.bary);
                 let seed = pixel_seed(o.seed, k);
+                pairs.extend((0..pairs_per_pixel as u32).map(|p| SobolPair::new(p, seed)));
                 for s in 0..o.spp {
                     paths.push(PathState {
                         slot: slot as u32,
@@ -447,7 +474,6 @@ fn trace(
                         p: h.position,
                         n: h.normal,
                         ng: h.geo_normal,
-                        seed,
                     });
                 }
             }
@@ -486,8 +512,8 @@ fn trace(
                         // At depth 0 the throughput still holds the hit's albedo.
                         let alb = ps.throughput;
                         let pg = mat.glossy_probability(alb);
-                        let (u1, u2) = ps.uniforms(depth, PairUse::Continuation);
-                        let u0 = ps.uniforms(depth, PairUse::LobeChoice).0;
+                        let (u1, u2) = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Continuation);
+                        let u0 = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::LobeChoice).0;
                         let (d, weight, pc) = match mat.sample(pg, n, v, u0, u1, u2) {
                             Some(w) => {
                                 let p = mat.pdf(pg, n, v, w);
@@ -506,7 +532,7 @@ fn trace(
                         dirs.push(d);
                         rays.push(spawn_ray(ps.p, ps.ng, d, eps, f32::INFINITY));
                         if let Some(es) = &sampler {
-                            let (v1, v2) = ps.uniforms(depth, PairUse::Light);
+                            let (v1, v2) = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Light);
                             let (dl, pl) = es.sample(v1, v2);
                             let w = dl.map(|x| x as f64);
                             let kk = mat.kernel(alb, n, v, w);
@@ -522,12 +548,12 @@ fn trace(
                         }
                         continue;
                     }
-                    let (u1, u2) = ps.uniforms(depth, PairUse::Continuation);
+                    let (u1, u2) = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Continuation);
                     let d = cosine_dir(ps.n, u1, u2);
                     dirs.push(d);
                     rays.push(spawn_ray(ps.p, ps.ng, d, eps, f32::INFINITY));
                     if let Some(es) = &sampler {
-                        let (v1, v2) = ps.uniforms(depth, PairUse::Light);
+                        let (v1, v2) = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Light);
                         let (dl, pl) = es.sample(v1, v2);
                         let c = dot(ps.n, dl) as f64;
                         if c > 0.0 && pl > 0.0 {
