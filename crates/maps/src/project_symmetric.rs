@@ -131,9 +131,9 @@ fn parities(lmax: usize, axis: usize) -> Option<Vec<f64>> {
     let n = num_coeffs(lmax);
     let (mut num, mut den) = (vec![0.0; n], vec![0.0; n]);
     let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
-    for d in [[0.31, 0.52, 0.79], [-0.63, 0.21, 0.74], [0.45, -0.86, 0.24], [0.11, 0.33, -0.94], [0.7, 0.7, 0.14]] {
-        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) as f64;
-        let d: [f64; 3] = d.map(|v: f64| v / len.sqrt());
+    for d in [[0.31f64, 0.52, 0.79], [-0.63, 0.21, 0.74], [0.45, -0.86, 0.24], [0.11, 0.33, -0.94], [0.7, 0.7, 0.14]] {
+        let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let d = d.map(|v| v / len);
         let mut e = d;
         e[axis] = -e[axis];
         eval_basis(lmax, d, &mut a).ok()?;
