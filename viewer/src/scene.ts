@@ -74,6 +74,8 @@ interface SceneJson {
     rows: number;
     cols: number;
     channels: number;
+    /** Schlick's F0 per channel where the map carries the Fresnel view factor (.shrm version 2). */
+    view_fresnel_f0?: [number, number, number] | null;
     data: ArrayRef;
   } | null;
 }
@@ -121,6 +123,12 @@ export interface ShrmData {
   channels: number;
   /** [rows][cols][(viewLmax+1)²][channels]: B_pq(α_j, β_k). */
   data: Float32Array;
+  /**
+   * Schlick's F0 per display channel (r, g, b) where the map carries the Fresnel view factor: the
+   * series is multiplied by F0 + (1 − F0)(1 − N·V)⁵ at the look-up (crates/glossy `Shrm::view_fresnel`);
+   * null for every other map. A one-channel map uses its channel's F0 for all three.
+   */
+  viewFresnelF0: [number, number, number] | null;
 }
 
 export interface Scene {
@@ -261,7 +269,12 @@ export async function loadScene(base = ""): Promise<Scene> {
     const s = j.shrm;
     const data = f32(bin, s.data, "shrm.data");
     expectLength(data, s.rows * s.cols * (s.view_lmax + 1) ** 2 * s.channels, "shrm.data");
-    shrm = { brdf: s.brdf, frame: s.frame, lmax: s.lmax, viewLmax: s.view_lmax, rows: s.rows, cols: s.cols, channels: s.channels, data };
+    const f0 = s.view_fresnel_f0;
+    if (f0 != null && !(Array.isArray(f0) && f0.length === 3 && f0.every((f) => typeof f === "number" && f >= 0 && f < 1))) {
+      throw new Error(`scene.json: shrm.view_fresnel_f0 must be three numbers in [0, 1), got ${JSON.stringify(f0)}`);
+    }
+    const viewFresnelF0: [number, number, number] | null = f0 == null ? null : s.channels === 1 ? [f0[0], f0[0], f0[0]] : [f0[0], f0[1], f0[2]];
+    shrm = { brdf: s.brdf, frame: s.frame, lmax: s.lmax, viewLmax: s.view_lmax, rows: s.rows, cols: s.cols, channels: s.channels, data, viewFresnelF0 };
   }
 
   return {

@@ -521,7 +521,7 @@ export class Viewer {
       }
       case "shrm": {
         const r = s.shrm!;
-        const m = this.materialFor("shrm", () => shrmMaterial({ viewLmax: r.viewLmax, rows: r.rows, cols: r.cols, channels: r.channels, frame: r.frame }));
+        const m = this.materialFor("shrm", () => shrmMaterial({ viewLmax: r.viewLmax, rows: r.rows, cols: r.cols, channels: r.channels, frame: r.frame, viewFresnelF0: r.viewFresnelF0 }));
         if (!this.shrmTex) {
           const nq = (r.viewLmax + 1) ** 2;
           const recs = r.rows * r.cols * nq;

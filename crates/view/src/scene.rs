@@ -118,6 +118,9 @@ pub struct SceneShrm<'a> {
     pub channels: usize,
     /// `[rows][cols][(view_lmax+1)²][channels]`.
     pub data: &'a [f32],
+    /// Schlick's F0 per channel where the map carries the Fresnel view factor (`.shrm` version 2,
+    /// `Shrm::view_fresnel`): the series is multiplied by `F0 + (1 − F0)(1 − N·V)⁵` at the look-up.
+    pub view_fresnel_f0: Option<[f64; 3]>,
 }
 
 /// Everything a scene holds.
@@ -261,6 +264,7 @@ impl Scene<'_> {
                 json!({
                     "brdf": s.brdf, "frame": s.frame, "lmax": s.lmax, "view_lmax": s.view_lmax,
                     "rows": s.rows, "cols": s.cols, "channels": s.channels,
+                    "view_fresnel_f0": s.view_fresnel_f0,
                     "data": buf.f32s(s.data, &[s.rows, s.cols, nq, s.channels]),
                 })
             }

@@ -314,9 +314,12 @@ ${Array.from({ length: q }, (_, k) => {
  * coordinate u (V, or N in the reflection-normal frame) in that frame is ω_o = (u·x', u·y', u·d);
  * B = Σ_corners w Σ_i y_i(ω_o) B_i, bilinear on the (α, β) grid: rows α_j = πj/(rows−1)
  * (clamped, j0 ≤ rows−2), columns β_k = 2πk/cols (wrapped). `uShrm`: record
- * (row·cols + col)·nq + i, rgb = channels (one channel repeated).
+ * (row·cols + col)·nq + i, rgb = channels (one channel repeated). A map with the Fresnel view
+ * factor (`viewFresnelF0`, .shrm version 2) holds the series of ρ/F(N·V); the sum is multiplied
+ * by Schlick's F(N·V) = F0 + (1 − F0)(1 − N·V)⁵ exactly, as `shade_signed_into` does (N·V is the
+ * same before and after the turn by Rᵀ).
  */
-export function shrmMaterial(o: { viewLmax: number; rows: number; cols: number; channels: number; frame: "normal" | "reflection" | "reflection-normal" }): THREE.RawShaderMaterial {
+export function shrmMaterial(o: { viewLmax: number; rows: number; cols: number; channels: number; frame: "normal" | "reflection" | "reflection-normal"; viewFresnelF0?: [number, number, number] | null }): THREE.RawShaderMaterial {
   const nq = (o.viewLmax + 1) ** 2;
   const frame = o.frame === "normal" ? 0 : o.frame === "reflection" ? 1 : 2;
   // Drawn on the de-indexed mesh (see glossyMaterial): the fragment knows its triangle and takes
@@ -386,6 +389,8 @@ void main() {
       outv += w * s;
     }
   }
+  ${o.viewFresnelF0 ? `const vec3 F0 = vec3(${o.viewFresnelF0.map(glslFloat).join(", ")});
+  outv *= F0 + (1.0 - F0) * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);` : ""}
   fragColor = vec4(encodeOutput(outv), 1.0);
 }`;
   return material(vs, fs, {

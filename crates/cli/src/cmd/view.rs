@@ -501,6 +501,7 @@ pub fn build_scene(o: &SceneOptions) -> Result<SceneFiles> {
             cols: m.cols,
             channels: m.channels,
             data: &m.data,
+            view_fresnel_f0: m.view_fresnel,
         }),
         initial_mode: o.mode.clone(),
         notes,
