@@ -111,6 +111,14 @@ fn shader_shade(m: &Shrm, n: [f64; 3], v: [f64; 3]) -> [f64; 3] {
             q1 = q;
         }
     }
+    // u_shrm_view_fresnel / u_shrm_view_fresnel_f0: the header's F0 (a grey map repeats F0[0]).
+    if let Some(f0) = m.view_fresnel {
+        let f0 = if m.channels == 1 { [f0[0]; 3] } else { f0 };
+        let nv = dot(n, v).clamp(0.0, 1.0);
+        for c in 0..3 {
+            sum[c] *= f0[c] + (1.0 - f0[c]) * (1.0 - nv).powi(5);
+        }
+    }
     sum.map(|x| x.max(0.0))
 }
 
@@ -127,12 +135,14 @@ fn shrm_sample_shader_lookup_is_shrm_shade() {
     }
     let light = d.join("light.json");
     std::fs::write(&light, CoeffsFile::new(c, "radiance").to_json_string()).unwrap();
-    for (k, brdf) in ["phong:s=16,frame=reflection", "phong:s=16,frame=normal", "phong:s=16,frame=reflection-normal"].iter().enumerate() {
+    for (k, brdf) in ["phong:s=16,frame=reflection", "phong:s=16,frame=normal", "phong:s=16,frame=reflection-normal", "ggx:alpha=0.5,f0=0.04"].iter().enumerate() {
         let out = d.join(format!("m{k}.shrm"));
         let o = shlight(&["shrm", "build", light.to_str().unwrap(), "--brdf", brdf, "--lmax", "4", "--view-lmax", "6", "--grid", "16", "-o", out.to_str().unwrap()]);
         assert!(o.status.success(), "{brdf}: {}", stderr(&o));
         let m = Shrm::from_bytes(&std::fs::read(&out).unwrap(), &out).unwrap();
         assert_eq!((m.rows, m.cols, m.view_lmax), (17, 32, 6), "{brdf}");
+        // The microfacet map carries the Fresnel view factor (version 2), the others do not.
+        assert_eq!(m.view_fresnel.is_some(), brdf.starts_with("ggx"), "{brdf}");
         let mut peak: f64 = 0.0;
         let mut worst: f64 = 0.0;
         let mut count = 0;

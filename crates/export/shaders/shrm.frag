@@ -14,7 +14,11 @@
 // bilinear filtering at the coordinates below is the .shrm's bilinear interpolation on (alpha,
 // beta). Layers: view_lmax <= 15 (256 layers, the WebGL 2 minimum of MAX_ARRAY_TEXTURE_LAYERS).
 //
-// Uniforms from the .shrm header: rows, cols, view_lmax, frame. Inputs: world-space normal and
+// Uniforms from the .shrm header: rows, cols, view_lmax, frame, and for a version-2 map (GGX or
+// Beckmann, header key "view_fresnel_f0") the Fresnel view factor: such a map holds the series of
+// rho/F(N.V), and the sum is multiplied by Schlick's F(N.V) = F0 + (1 - F0)(1 - N.V)^5 exactly
+// (u_shrm_view_fresnel = 1, u_shrm_view_fresnel_f0 = the header's F0; a grey map repeats F0[0]).
+// Inputs: world-space normal and
 // position (shlight's world frame: right-handed, +y up; the SH frame's polar axis is z).
 precision highp float;
 precision highp int;
@@ -31,6 +35,8 @@ uniform int u_shrm_rows;
 uniform int u_shrm_cols;
 uniform int u_shrm_view_lmax;
 uniform int u_shrm_frame;
+uniform int u_shrm_view_fresnel;            // 1 where the header has "view_fresnel_f0", else 0
+uniform vec3 u_shrm_view_fresnel_f0;
 uniform vec3 u_camera_position;
 uniform float u_exposure;
 
@@ -116,6 +122,10 @@ vec3 shrm_shade(vec3 n, vec3 v) {
             q2 = q1;
             q1 = q;
         }
+    }
+    if (u_shrm_view_fresnel != 0) {
+        float nv = clamp(dot(n, v), 0.0, 1.0);
+        sum *= u_shrm_view_fresnel_f0 + (1.0 - u_shrm_view_fresnel_f0) * pow(1.0 - nv, 5.0);
     }
     return max(sum, vec3(0.0));
 }

@@ -12,6 +12,9 @@
 // periodic), v clamp-to-edge, no mipmaps. view_lmax <= 15 keeps the layers within 256.
 //
 // Bindings: group 0: 0 the texture, 1 the sampler, 2 the uniforms (header values and camera).
+// A version-2 map (GGX or Beckmann, header key "view_fresnel_f0") holds the series of rho/F(N.V):
+// view_fresnel = 1 and view_fresnel_f0 = the header's F0 (a grey map repeats F0[0]) multiply the sum
+// by Schlick's F(N.V) = F0 + (1 - F0)(1 - N.V)^5 exactly; 0 for every other map.
 
 struct ShrmUniforms {
     camera_position: vec3<f32>,
@@ -21,6 +24,9 @@ struct ShrmUniforms {
     view_lmax: i32,
     // 0 "normal", 1 "reflection", 2 "reflection-normal" (the header's "frame")
     frame: i32,
+    view_fresnel_f0: vec3<f32>,
+    // 1 where the header has "view_fresnel_f0", else 0
+    view_fresnel: i32,
     model_view_projection: mat4x4<f32>,
 }
 
@@ -96,6 +102,10 @@ fn shrm_shade(n: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
             q2 = q1;
             q1 = q;
         }
+    }
+    if (shrm.view_fresnel != 0) {
+        let nv = clamp(dot(n, v), 0.0, 1.0);
+        sum = sum * (shrm.view_fresnel_f0 + (vec3<f32>(1.0) - shrm.view_fresnel_f0) * pow(1.0 - nv, 5.0));
     }
     return max(sum, vec3<f32>(0.0));
 }
