@@ -216,7 +216,7 @@ fn shrm_files_and_brdf_tables() {
         ("jlen.shrm", with_u32(&shrm, 12, u32::MAX), "the header says 4294967295 bytes of JSON"),
         ("rows.shrm", lying_rows, "rows 99999"),
         ("magic.shrm", bad_magic, "not a .shrm file"),
-        ("version.shrm", with_u32(&shrm, 8, 2), "version 2 is not supported"),
+        ("version.shrm", with_u32(&shrm, 8, 3), "version 3 is not supported"),
     ];
     let out = s(&o.join("e.json"));
     each_clean_failure(&i, &o, &cases, |f| ["shrm", "eval", f, "--normal", "0,0,1", "--view", "0,0.6,0.8", "-o", &out].map(String::from).to_vec());
