@@ -167,7 +167,7 @@ fn image_stats(img: &Image) -> (f64, f64) {
 fn demo_writes_a_page_of_non_constant_images() {
     let d = tmpdir("demo");
     let out = d.join("site");
-    let o = shlight(&["demo", "--quick", "--out", &out.display().to_string()]);
+    let o = shlight(&["demo", "--quick", "-o", &out.display().to_string()]);
     ok(&o);
     let err = stderr(&o);
     for stage in ["projecting", "irradiance", "PRT", "path tracing", "glossy", "reflection map"] {
@@ -447,7 +447,7 @@ fn bad_input_is_refused_with_the_input_named_and_nothing_written() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("bad.ply"), "{}", stderr(&o));
     assert!(!Path::new(&out).exists());
-    let o = shlight(&["demo", "--data", &p(&d, "nodata"), "--out", &p(&d, "site")]);
+    let o = shlight(&["demo", "--data", &p(&d, "nodata"), "-o", &p(&d, "site")]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("nodata"), "{}", stderr(&o));
     assert!(!d.join("site").exists());

@@ -39,7 +39,7 @@ const CONCEPTS: &[(&str, &str, &[&str])] = &[
 
 /// Spellings reported to the owners of files this project's CLI helper does not edit, until they
 /// are renamed; each entry must still exist (so a rename must remove it here).
-const PENDING: &[(&str, &str, &str)] = &[("shlight demo", "out", "demo.rs: rename --out DIR to -o/--output DIR, keep `out` as a hidden alias")];
+const PENDING: &[(&str, &str, &str)] = &[];
 
 fn visible_longs(cmd: &clap::Command) -> Vec<(&str, &clap::Arg)> {
     cmd.get_arguments().filter(|a| !a.is_hide_set()).filter_map(|a| a.get_long().map(|l| (l, a))).collect()

@@ -45,12 +45,12 @@ use std::time::Instant;
 #[derive(clap::Args)]
 #[command(after_help = "Examples:\n  \
     shlight demo                      (writes demo-out/index.html)\n  \
-    shlight demo --out /tmp/demo --quick\n\n\
+    shlight demo -o /tmp/demo --quick\n\n\
 --quick runs every stage at small sizes and sample counts (about 10 s on 2 cores: a first look, tests\n\
 and CI; its viewer's glossy mode at lmax 2).")]
 pub struct Args {
     /// Output folder (created if missing).
-    #[arg(long, default_value = "demo-out")]
+    #[arg(short = 'o', long = "output", alias = "out", value_name = "DIR", default_value = "demo-out")]
     out: PathBuf,
     /// Small images and few samples: every stage, in seconds.
     #[arg(long)]
@@ -304,7 +304,7 @@ pub fn run(a: Args) -> Result<()> {
     let s = Settings::new(a.quick);
     let data = data_dir(a.data.as_deref())?;
     if a.out.exists() && !a.out.is_dir() {
-        bail!("--out {}: exists and is not a folder", a.out.display());
+        bail!("--output {}: exists and is not a folder", a.out.display());
     }
     let mut d = Demo { t0: Instant::now(), files: Vec::new(), sections: Vec::new(), timings: Vec::new(), summary: Default::default(), exposure: 0.0, viewer: None, out_dir: a.out.display().to_string() };
     d.progress(&format!("shlight demo{} → {}", if s.quick { " --quick" } else { "" }, a.out.display()));
