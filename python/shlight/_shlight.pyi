@@ -172,7 +172,7 @@ class BakeOptions:
         cls,
         lmax: int = 4,
         mode: str = "shadowed",
-        samples: int = 256,
+        samples: int = 192,
         bounces: Optional[int] = None,
         glossy: bool = False,
         glossy_samples: Optional[int] = None,

@@ -18,8 +18,11 @@ mod trace;
 
 pub use error::GeometryError;
 pub use io::{LoadOptions, MeshFormat, MAX_MESH_FILE_BYTES};
-pub use mesh::{Bounds, Mesh, NormalSource, RepairReport, SharedPositions, MAX_TRIANGLES, OFFSET_FACTOR};
+pub use mesh::{
+    Bounds, Mesh, NormalSource, RepairReport, SharedPositions, MAX_TRIANGLES, OFFSET_FACTOR,
+};
 pub use trace::{
-    backends_description, build_tracer, embree_version, offset_origin, spawn_ray, Backend, Hit, Ray, RayTracer, EMBREE_BUILD_QUALITY,
-    EMBREE_SCENE_FLAGS, PAR_CHUNK,
+    backends_description, build_tracer, build_tracer_with, embree_version, offset_origin,
+    spawn_ray, Backend, Hit, Ray, RayTracer, TraceMode, EMBREE_BUILD_QUALITY, EMBREE_SCENE_FLAGS,
+    PAR_CHUNK,
 };

@@ -78,10 +78,13 @@ impl BakeOptions {
     }
 }
 
+// The signature's literal default (PyO3 needs a literal for the stub) is the library's default.
+const _: () = assert!(shlight_transfer::bake::DEFAULT_SAMPLES == 192);
+
 #[pymethods]
 impl BakeOptions {
     #[new]
-    #[pyo3(signature = (lmax=4, mode="shadowed", samples=256, bounces=None, glossy=false, glossy_samples=None, albedo=None, seed=1, offset=None, backend=None, backfaces="two-sided"))]
+    #[pyo3(signature = (lmax=4, mode="shadowed", samples=192, bounces=None, glossy=false, glossy_samples=None, albedo=None, seed=1, offset=None, backend=None, backfaces="two-sided"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         lmax: usize,
@@ -254,7 +257,12 @@ impl Transfer {
         d.set_item("glossy_samples", h.glossy_samples)?;
         d.set_item("seed", h.seed)?;
         d.set_item("mesh_hash", h.mesh_hash)?;
-        d.set_item("sampler", if h.sampler == 0 { "stratified" } else { "rule" })?;
+        d.set_item("sampler", match h.sampler {
+            0 => "stratified",
+            1 => "rule",
+            2 => "sobol",
+            _ => "unknown",
+        })?;
         d.set_item("flags", h.flags)?;
         d.set_item("ray_offset", h.ray_offset)?;
         d.set_item("albedo", h.albedo.to_vec())?;

@@ -17,7 +17,8 @@
 //!     52 u32      glossy_samples (rays per vertex of the glossy pass)
 //!     56 u64      seed
 //!     64 u64      mesh_hash (FNV-1a 64 of the positions as f32 LE then the triangles as u32 LE)
-//!     72 u32      sampler: 0 stratified (cosine-weighted hemisphere / uniform sphere), 1 a caller's rule
+//!     72 u32      sampler: 0 stratified (cosine-weighted hemisphere / uniform sphere), 1 a caller's rule,
+//!                 2 Owen-scrambled Sobol (the default)
 //!     76 u32      flags: bit 0 albedo from the mesh's vertex colours, bit 1 mesh welded on load,
 //!                 bit 2 glossy matrices include interreflection, bit 3 two-sided back faces
 //!                 (see [`BackFaces`]; clear in files written before the policy existed: black)

@@ -58,8 +58,9 @@ pub struct BakeArgs {
     /// Highest SH degree (0..=16; glossy 0..=8).
     #[arg(long, default_value_t = 4)]
     lmax: usize,
-    /// Rays per vertex (diffuse pass; stratified).
-    #[arg(long, default_value_t = 256)]
+    /// Rays per vertex (diffuse pass; Owen-scrambled Sobol: 192 reach the error that 256
+    /// stratified rays had, see BENCHMARKS.md).
+    #[arg(long, default_value_t = shlight_transfer::bake::DEFAULT_SAMPLES)]
     samples: usize,
     /// unshadowed | shadowed | interreflected.
     #[arg(long, default_value = "shadowed")]
