@@ -10,7 +10,7 @@ use shlight_glossy::shrm::Shrm;
 use shlight_glossy::Brdf;
 use shlight_maps::io::{encode_image, output_format, ToneMap, WriteOptions};
 use shlight_maps::load::encode_map;
-use shlight_maps::{EnvMap, Image, Layout};
+use shlight_maps::{EnvMap, Layout};
 use shlight_render::figures::{difference, AUTO_EXPOSURE_KEY};
 use shlight_geometry::{Backend, LoadOptions, Mesh};
 use shlight_render::mesh::{trace_primary, Scene};
@@ -364,19 +364,6 @@ fn exposure_of(mean: &[f64]) -> f32 {
     }
 }
 
-/// Images side by side.
-fn hstack(images: &[&Image]) -> Result<Image> {
-    let h = images[0].height();
-    let w: usize = images.iter().map(|i| i.width()).sum();
-    let mut out = Image::new(w, h).map_err(|e| anyhow!("{e}"))?;
-    let mut x0 = 0;
-    for im in images {
-        out.paste(im, x0, 0);
-        x0 += im.width();
-    }
-    Ok(out)
-}
-
 fn run_sphere(a: SphereArgs) -> Result<()> {
     if a.size == 0 || a.size > 8192 {
         bail_usage!("--size {} must be between 1 and 8192", a.size);
@@ -443,6 +430,7 @@ fn run_sphere(a: SphereArgs) -> Result<()> {
         }
         reference = Some(r);
     }
+    let ev = a.exposure.unwrap_or_else(|| exposure_of(&shrm.mean_radiance));
     let out = match a.what.as_str() {
         "shrm" => img,
         "reference" => reference.expect("computed"),
@@ -450,10 +438,13 @@ fn run_sphere(a: SphereArgs) -> Result<()> {
         _ => {
             let r = reference.expect("computed");
             let d = difference(&img, &r, a.gain).map_err(|e| anyhow!("{e}"))?;
-            hstack(&[&img, &r, &d])?
+            // Titles in a radiance that comes out white after the exposure under every tone map.
+            let white = [64.0 * (-ev).exp2(); 3];
+            let diff_title = format!("|SHRM − reference| × {}", a.gain);
+            shlight_render::figures::titled_row(&[(&img, "SHRM"), (&r, "brute force"), (&d, &diff_title)], white).map_err(|e| anyhow!("{e}"))?
         }
     };
-    let opts = WriteOptions { exposure: a.exposure.unwrap_or_else(|| exposure_of(&shrm.mean_radiance)), tone_map: tone, ..WriteOptions::default() };
+    let opts = WriteOptions { exposure: ev, tone_map: tone, ..WriteOptions::default() };
     let bytes = encode_image(&out, fmt, &opts).map_err(|e| anyhow!("{}: {e}", a.output.display()))?;
     write_output(Some(&a.output), &bytes)
 }
