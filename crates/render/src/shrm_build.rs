@@ -125,7 +125,9 @@ impl ShrmBuildOptions {
         // The explicit orders early (choose_orders repeats the check with the same words).
         if let Some(n) = self.size {
             if !(2..=4096).contains(&n) {
-                return Err(RenderError::new(format!("{} {n} is out of range (2..=4096 grid steps)", o("size"))));
+                // The CLI names the grid `--grid` (its `--size` is an image's); Python keeps `size=`.
+                let name = if sp == Spelling::Cli { "--grid".to_string() } else { o("size") };
+                return Err(RenderError::new(format!("{name} {n} is out of range (2..=4096 grid steps)")));
             }
         }
         Ok(())
