@@ -213,10 +213,11 @@ impl EmbreeTracer {
     /// bake's batch is a stratified grid in (radius, angle) order, whose consecutive rays span a
     /// quarter turn of azimuth). Batches of at most N rays keep their order. Only the speed depends
     /// on the order: every ray's answer is a function of the ray alone.
-    fn packet_order<const N: usize>(rays: &[Ray], order: &mut Vec<(u32, u32)>) {
+    fn packet_order<const N: usize>(rays: &[Ray], sort: bool, order: &mut Vec<(u32, u32)>) {
+        let sort = sort && rays.len() > N;
         order.clear();
-        order.extend(rays.iter().enumerate().map(|(i, r)| (if rays.len() > N { direction_key(r.dir) } else { 0 }, i as u32)));
-        if rays.len() > N {
+        order.extend(rays.iter().enumerate().map(|(i, r)| (if sort { r.direction_key() } else { 0 }, i as u32)));
+        if sort {
             order.sort_unstable();
         }
     }
@@ -245,9 +246,11 @@ impl EmbreeTracer {
         any
     }
 
-    fn occluded_packets<const N: usize>(&self, rays: &[Ray], out: &mut [bool]) {
+    /// Packets of N rays: the batch sorted by direction first when `sort` (see
+    /// [`EmbreeTracer::packet_order`]), else in the caller's order.
+    fn occluded_packets<const N: usize>(&self, rays: &[Ray], sort: bool, out: &mut [bool]) {
         PACKET_ORDER.with_borrow_mut(|order| {
-            Self::packet_order::<N>(rays, order);
+            Self::packet_order::<N>(rays, sort, order);
             for idx in order.chunks(N) {
                 let mut p = sys::RTCRayPacket::<N>::zeroed();
                 let mut valid = [0i32; N];
@@ -262,9 +265,9 @@ impl EmbreeTracer {
         });
     }
 
-    fn closest_packets<const N: usize>(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+    fn closest_packets<const N: usize>(&self, rays: &[Ray], sort: bool, out: &mut [Option<Hit>]) {
         PACKET_ORDER.with_borrow_mut(|order| {
-            Self::packet_order::<N>(rays, order);
+            Self::packet_order::<N>(rays, sort, order);
             for idx in order.chunks(N) {
                 let mut rh = sys::RTCRayHitPacket::<N> { ray: sys::RTCRayPacket::zeroed(), hit: sys::RTCHitPacket::invalid() };
                 let mut valid = [0i32; N];
@@ -313,29 +316,6 @@ impl EmbreeTracer {
     }
 }
 
-/// A 32-bit sort key of a direction: the Morton interleave of its octahedral map's two 16-bit
-/// coordinates (nearby directions get nearby keys, except across the map's seams). Non-finite
-/// or zero directions get some key (they are invalid rays and never hit anyway).
-fn direction_key(d: [f32; 3]) -> u32 {
-    let l1 = d[0].abs() + d[1].abs() + d[2].abs();
-    let (mut x, mut y) = (d[0] / l1, d[1] / l1);
-    if d[2] < 0.0 {
-        let (ax, ay) = (x.abs(), y.abs());
-        x = (1.0 - ay).copysign(x);
-        y = (1.0 - ax).copysign(y);
-    }
-    // [−1, 1] → [0, 65535] (NaN → 0 by the saturating cast).
-    let q = |c: f32| ((c * 0.5 + 0.5) * 65535.0) as u32;
-    let spread = |v: u32| {
-        let mut v = v & 0xffff;
-        v = (v | (v << 8)) & 0x00ff_00ff;
-        v = (v | (v << 4)) & 0x0f0f_0f0f;
-        v = (v | (v << 2)) & 0x3333_3333;
-        (v | (v << 1)) & 0x5555_5555
-    };
-    spread(q(x)) | (spread(q(y)) << 1)
-}
-
 thread_local! {
     /// Per-thread (key, ray index) buffer of the packet queries.
     static PACKET_ORDER: std::cell::RefCell<Vec<(u32, u32)>> = const { std::cell::RefCell::new(Vec::new()) };
@@ -373,29 +353,59 @@ impl RayTracer for EmbreeTracer {
 
     fn occluded_coherent(&self, rays: &[Ray], out: &mut [bool]) {
         assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
-        match self.mode {
-            TraceMode::Single => self.occluded_single(rays, out),
-            TraceMode::Packet4 => self.occluded_packets::<4>(rays, out),
-            TraceMode::Packet8 => self.occluded_packets::<8>(rays, out),
-            TraceMode::Packet16 => self.occluded_packets::<16>(rays, out),
-            #[cfg(not(embree4))]
-            TraceMode::Stream => self.occluded_stream(rays, out),
-            #[cfg(embree4)]
-            TraceMode::Stream => self.occluded_packets::<8>(rays, out),
-        }
+        self.occluded_in_mode(rays, true, out)
     }
 
     fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
+        self.closest_in_mode(rays, true, out)
+    }
+
+    fn packet_width(&self) -> usize {
+        match self.mode {
+            TraceMode::Single => 1,
+            TraceMode::Packet4 => 4,
+            TraceMode::Packet8 | TraceMode::Stream => 8,
+            TraceMode::Packet16 => 16,
+        }
+    }
+
+    fn occluded_packed(&self, rays: &[Ray], out: &mut [bool]) {
+        assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
+        self.occluded_in_mode(rays, false, out)
+    }
+
+    fn closest_hit_packed(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
+        assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
+        self.closest_in_mode(rays, false, out)
+    }
+}
+
+impl EmbreeTracer {
+    /// A batch in the tracer's mode; packets sort it by direction first when `sort`.
+    fn occluded_in_mode(&self, rays: &[Ray], sort: bool, out: &mut [bool]) {
+        match self.mode {
+            TraceMode::Single => self.occluded_single(rays, out),
+            TraceMode::Packet4 => self.occluded_packets::<4>(rays, sort, out),
+            TraceMode::Packet8 => self.occluded_packets::<8>(rays, sort, out),
+            TraceMode::Packet16 => self.occluded_packets::<16>(rays, sort, out),
+            #[cfg(not(embree4))]
+            TraceMode::Stream => self.occluded_stream(rays, out),
+            #[cfg(embree4)]
+            TraceMode::Stream => self.occluded_packets::<8>(rays, sort, out),
+        }
+    }
+
+    fn closest_in_mode(&self, rays: &[Ray], sort: bool, out: &mut [Option<Hit>]) {
         match self.mode {
             TraceMode::Single => self.closest_single(rays, out),
-            TraceMode::Packet4 => self.closest_packets::<4>(rays, out),
-            TraceMode::Packet8 => self.closest_packets::<8>(rays, out),
-            TraceMode::Packet16 => self.closest_packets::<16>(rays, out),
+            TraceMode::Packet4 => self.closest_packets::<4>(rays, sort, out),
+            TraceMode::Packet8 => self.closest_packets::<8>(rays, sort, out),
+            TraceMode::Packet16 => self.closest_packets::<16>(rays, sort, out),
             #[cfg(not(embree4))]
             TraceMode::Stream => self.closest_stream(rays, out),
             #[cfg(embree4)]
-            TraceMode::Stream => self.closest_packets::<8>(rays, out),
+            TraceMode::Stream => self.closest_packets::<8>(rays, sort, out),
         }
     }
 }
