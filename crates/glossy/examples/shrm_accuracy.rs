@@ -34,14 +34,12 @@
 //! unclamped series over the peak (negative: ringing below zero), and what the clamp at 0 adds,
 //! `Σ max(−Ŷ, 0) / Σ Y`.
 use shlight_glossy::brdf_sh::{choose_orders, coefficients, lighting_lmax_for, map_bytes, Spectrum, DEFAULT_EPSILON, RELATIVE_FLOOR, DEFAULT_MAX_BYTES};
-use shlight_glossy::brdf_sh::fibonacci_directions;
-use shlight_glossy::reference::{brute_force_many, Environment};
-use shlight_glossy::shrm::{axis_frame, build, exact_shade};
+use shlight_glossy::reference::{brute_force_many, measurement_pairs as pairs, Environment};
+use shlight_glossy::shrm::{build, exact_shade};
 use shlight_glossy::Brdf;
 use shlight_maps::convert::resample;
 use shlight_maps::{project, EnvMap, Layout, ProjectOptions};
 use shlight_sh::irradiance::LUMINANCE;
-use shlight_sh::rng::Rng;
 use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
@@ -66,29 +64,6 @@ fn lum(c: &[f64]) -> f64 {
     } else {
         c[0]
     }
-}
-
-/// The (normal, view) pairs: R on a Fibonacci spiral; N = V = R for a view-independent lobe,
-/// else a view uniform in the R frame's ω_o.
-fn pairs(brdf: &Brdf, k: usize) -> Vec<([f64; 3], [f64; 3])> {
-    let mut rng = Rng::new(14);
-    fibonacci_directions(k)
-        .into_iter()
-        .map(|r| {
-            if brdf.view_independent() {
-                return (r, r);
-            }
-            let (_, _, x, y) = axis_frame(r);
-            let mu = 2.0 * rng.next_f64() - 1.0;
-            let ph = 2.0 * std::f64::consts::PI * rng.next_f64();
-            let s = (1.0 - mu * mu).max(0.0).sqrt();
-            let (a, b) = (s * ph.cos(), s * ph.sin());
-            let v = [a * x[0] + b * y[0] + mu * r[0], a * x[1] + b * y[1] + mu * r[1], a * x[2] + b * y[2] + mu * r[2]];
-            let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
-            let l = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
-            ([h[0] / l, h[1] / l, h[2] / l], v)
-        })
-        .collect()
 }
 
 /// The error measures of `got` (clamped), `signed` (unclamped) against `want`, luminance:

@@ -76,6 +76,32 @@ pub fn brute_force_many(brdf: &Brdf, env: &Environment, pairs: &[([f64; 3], [f64
     pairs.par_iter().map(|(n, v)| brute_force(brdf, env, *n, *v)).collect()
 }
 
+/// The `(normal, view)` pairs the accuracy measurements use (`examples/shrm_accuracy.rs`,
+/// `examples/shrm_view_convergence.rs`, docs/glossy.md "Default accuracy"): the reflection
+/// directions R of a Fibonacci spiral of `k` points (uniform in solid angle); N = V = R for a
+/// view-independent lobe, else a view V uniform over the sphere in R's frame (μ_o = R·V uniform
+/// in (−1, 1), the pixel measure of a sphere image, seed 14) and N = (R + V)/|R + V|.
+pub fn measurement_pairs(brdf: &Brdf, k: usize) -> Vec<([f64; 3], [f64; 3])> {
+    let mut rng = shlight_sh::rng::Rng::new(14);
+    crate::brdf_sh::fibonacci_directions(k)
+        .into_iter()
+        .map(|r| {
+            if brdf.view_independent() {
+                return (r, r);
+            }
+            let (_, _, x, y) = crate::shrm::axis_frame(r);
+            let mu = 2.0 * rng.next_f64() - 1.0;
+            let ph = 2.0 * PI * rng.next_f64();
+            let s = (1.0 - mu * mu).max(0.0).sqrt();
+            let (a, b) = (s * ph.cos(), s * ph.sin());
+            let v = [a * x[0] + b * y[0] + mu * r[0], a * x[1] + b * y[1] + mu * r[1], a * x[2] + b * y[2] + mu * r[2]];
+            let h = [r[0] + v[0], r[1] + v[1], r[2] + v[2]];
+            let l = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+            ([h[0] / l, h[1] / l, h[2] / l], v)
+        })
+        .collect()
+}
+
 /// The view nodes of the angular prefiltering: one node when the kernel does not depend on
 /// the view; else Gauss–Legendre in μ_o (`P_B + 3 + extra` nodes; over [0, 1] in the normal
 /// frame, whose kernel is even in μ_o, see [`reference_maps`]) × `2 (P_B + extra) + 3` uniform
