@@ -147,18 +147,22 @@ fn parities(lmax: usize, axis: usize) -> Option<Vec<f64>> {
     eps.iter().all(|e| (e.abs() - 1.0).abs() < 1e-9).then(|| eps.iter().map(|e| e.signum()).collect())
 }
 
-/// `acc[q][TEX·ch + l] += Σ_c rows[cls[q]][c·LANES + TEX·ch + l] · tab[q·stride + TEX·c + l]`
-/// over `chunks` chunks of `TEX` texels, for every function `q` (a multiple of `QB` of them):
+/// `acc[q][TEX·ch + l] += Σ_c rows[cls[q]][c·LANES + TEX·ch + l] · tab[(c·npad + q)·TEX + l]`
+/// over `chunks` chunks of `TEX` texels, for every function `q < npad` (a multiple of `QB`):
 /// function `q` takes the folded row of its parity class `cls[q]` (rows `stride·3` apart).
+/// The table is chunk-major (`[chunk][function][TEX]`) so that filling it from the basis rows
+/// of the texels writes one contiguous block per chunk.
 #[inline(always)]
 fn span_dots_impl<const FMA: bool>(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
+    let npad = acc.len();
+    let tab = &tab[..chunks * npad * TEX];
     for (blk, acc_blk) in acc.chunks_exact_mut(QB).enumerate() {
         let mut a = [[0.0f64; LANES]; QB];
-        let tabs: [&[f64]; QB] = std::array::from_fn(|qi| &tab[(blk * QB + qi) * stride..][..chunks * TEX]);
         let rs: [&[f64]; QB] = std::array::from_fn(|qi| &rows[cls[blk * QB + qi] * 3 * stride..][..chunks * LANES]);
         for c in 0..chunks {
+            let tc = &tab[(c * npad + blk * QB) * TEX..][..QB * TEX];
             for qi in 0..QB {
-                let t = &tabs[qi][c * TEX..(c + 1) * TEX];
+                let t = &tc[qi * TEX..(qi + 1) * TEX];
                 let r = &rs[qi][c * LANES..(c + 1) * LANES];
                 for l in 0..LANES {
                     let tl = t[l % TEX];
@@ -208,44 +212,146 @@ fn canonical_row(layout: Layout, n: usize, b: usize, dirs: &mut [[f64; 3]], wts:
     }
 }
 
-/// Load the RGB floats of `src.len() / 3` texels into `buf` as f64 planes, `[chunk][channel]
-/// [TEX]`, from texel `off` on (in reverse order when `reversed`: the last texel of `src` first);
-/// every other texel of the `chunks` chunks is 0.
-#[inline]
-fn load_planes(src: &[f32], reversed: bool, off: usize, chunks: usize, buf: &mut [f64]) {
-    let buf = &mut buf[..chunks * LANES];
-    let len = src.len() / 3;
-    // Zero the texels not written: before `off` and after `off + len`.
-    for j in (0..off).chain(off + len..chunks * TEX) {
-        let base = (j / TEX) * LANES + j % TEX;
+/// The four rows of one instance's canonical row pair: `top` and `bot` (`None` for the middle
+/// row of an odd size, its own mirror) are image rows from the instance's first column on.
+struct RowPair<'a> {
+    top: &'a [f32],
+    bot: Option<&'a [f32]>,
+}
+
+/// The fold of one chunk's four mirror images (texel by texel, each channel): `a` (right top),
+/// `b` (its mirror, left top), `c` (right bottom), `d` (left bottom) become the sums of the four
+/// parity classes `ε_x, ε_y = ±1`: class `(ε_x < 0) + 2 (ε_y < 0)` is `a + ε_x b + ε_y c + ε_x ε_y d`,
+/// as `(a+b) ± (c+d)` and `(a−b) ± (c−d)` (the same operations in every path below, so that
+/// the vector and scalar paths give the same bits).
+#[inline(always)]
+fn fold(a: f64, b: f64, c: f64, d: f64) -> [f64; 4] {
+    let (s1, d1) = (a + b, a - b);
+    let (s2, d2) = (c + d, c - d);
+    [s1 + s2, d1 + d2, s1 - s2, d1 - d2]
+}
+
+/// Texel `x` (a column of the canonical square) of `row` as f64 RGB.
+#[inline(always)]
+fn rgb(row: &[f32], x: usize) -> [f64; 3] {
+    let p = &row[3 * x..3 * x + 3];
+    [p[0] as f64, p[1] as f64, p[2] as f64]
+}
+
+/// Chunk `c` of a span (columns `x0 + 4c ..`, `len` texels, mirrors from entry `off` on) loaded
+/// and folded texel by texel into `folds` (four class rows `st` apart, `[chunk][channel][TEX]`):
+/// the portable path, and the vector path's partial chunks.
+fn load_fold_chunk_scalar(rows: &RowPair, n: usize, x0: usize, len: usize, off: usize, c: usize, folds: &mut [f64], st: usize) {
+    for l in 0..TEX {
+        let j = c * TEX + l;
+        let zero = [0.0; 3];
+        let (a, b, cc, d) = if j < len {
+            let x = x0 + j;
+            let m = n - 1 - x;
+            let mirrored = j >= off;
+            let a = rgb(rows.top, x);
+            let b = if mirrored { rgb(rows.top, m) } else { zero };
+            let (cc, d) = match rows.bot {
+                Some(bot) => (rgb(bot, x), if mirrored { rgb(bot, m) } else { zero }),
+                None => (zero, zero),
+            };
+            (a, b, cc, d)
+        } else {
+            (zero, zero, zero, zero)
+        };
         for ch in 0..3 {
-            buf[base + TEX * ch] = 0.0;
-        }
-    }
-    for (m, px) in src.chunks_exact(3).enumerate() {
-        let j = off + if reversed { len - 1 - m } else { m };
-        let base = (j / TEX) * LANES + j % TEX;
-        for ch in 0..3 {
-            buf[base + TEX * ch] = px[ch] as f64;
+            let f = fold(a[ch], b[ch], cc[ch], d[ch]);
+            for (k, v) in f.iter().enumerate() {
+                folds[k * st + c * LANES + TEX * ch + l] = *v;
+            }
         }
     }
 }
 
-/// Fold four rows `(a, b, c, d)` = (right top, mirrored left top, right bottom, mirrored left
-/// bottom) in place into the sums of the four parity classes `ε_x, ε_y = ±1`:
-/// class `(ε_x < 0) + 2 (ε_y < 0)` is `a + ε_x b + ε_y c + ε_x ε_y d`.
+/// Four texels (12 floats, RGB interleaved) at `p` as three f64 planes `[R; 4], [G; 4], [B; 4]`,
+/// in reverse texel order when `REV` (the texel at `p` last).
+///
+/// With `v0 = [R0 G0 B0 R1]`, `v1 = [G1 B1 R2 G2]`, `v2 = [B2 R3 G3 B3]`, each channel is first
+/// gathered as the pairs `[X0 X0 X1 X1]`, `[X2 X2 X3 X3]` (one `shufps` each), then the pairs'
+/// lanes 0 and 2 in either order.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
 #[inline]
-fn fold4(f: &mut [f64], stride3: usize, n: usize) {
-    let (a, rest) = f.split_at_mut(stride3);
-    let (b, rest) = rest.split_at_mut(stride3);
-    let (c, d) = rest.split_at_mut(stride3);
-    for k in 0..n {
-        let (s1, d1) = (a[k] + b[k], a[k] - b[k]);
-        let (s2, d2) = (c[k] + d[k], c[k] - d[k]);
-        a[k] = s1 + s2;
-        b[k] = d1 + d2;
-        c[k] = s1 - s2;
-        d[k] = d1 - d2;
+unsafe fn planes4<const REV: bool>(p: *const f32) -> [std::arch::x86_64::__m256d; 3] {
+    use std::arch::x86_64::*;
+    // _MM_SHUFFLE(z, y, x, w): [a[w], a[x], b[y], b[z]].
+    const fn sh(w: i32, x: i32, y: i32, z: i32) -> i32 {
+        (z << 6) | (y << 4) | (x << 2) | w
+    }
+    let v0 = _mm_loadu_ps(p);
+    let v1 = _mm_loadu_ps(p.add(4));
+    let v2 = _mm_loadu_ps(p.add(8));
+    let r01 = _mm_shuffle_ps::<{ sh(0, 0, 3, 3) }>(v0, v0);
+    let r23 = _mm_shuffle_ps::<{ sh(2, 2, 1, 1) }>(v1, v2);
+    let g01 = _mm_shuffle_ps::<{ sh(1, 1, 0, 0) }>(v0, v1);
+    let g23 = _mm_shuffle_ps::<{ sh(3, 3, 2, 2) }>(v1, v2);
+    let b01 = _mm_shuffle_ps::<{ sh(2, 2, 1, 1) }>(v0, v1);
+    let b23 = _mm_shuffle_ps::<{ sh(0, 0, 3, 3) }>(v2, v2);
+    let pick = |lo: __m128, hi: __m128| {
+        if REV {
+            _mm_shuffle_ps::<{ sh(2, 0, 2, 0) }>(hi, lo)
+        } else {
+            _mm_shuffle_ps::<{ sh(0, 2, 0, 2) }>(lo, hi)
+        }
+    };
+    [_mm256_cvtps_pd(pick(r01, r23)), _mm256_cvtps_pd(pick(g01, g23)), _mm256_cvtps_pd(pick(b01, b23))]
+}
+
+/// [`load_fold_chunk_scalar`] for every chunk of a span, full chunks four texels at a time
+/// (AVX2: [`planes4`], the fold on f64 vectors).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[allow(clippy::too_many_arguments)]
+unsafe fn load_fold_avx2(rows: &RowPair, n: usize, x0: usize, len: usize, off: usize, chunks: usize, folds: &mut [f64], st: usize) {
+    use std::arch::x86_64::*;
+    assert!(folds.len() >= 3 * st + chunks * LANES && x0 + len <= n && rows.top.len() >= 3 * n);
+    assert!(rows.bot.is_none_or(|b| b.len() >= 3 * n));
+    let out = folds.as_mut_ptr();
+    for c in 0..chunks {
+        let j0 = c * TEX;
+        if j0 < off || j0 + TEX > len {
+            load_fold_chunk_scalar(rows, n, x0, len, off, c, folds, st);
+            continue;
+        }
+        // Columns x0+j0 .. x0+j0+3 and their mirrors n−4−x0−j0 .. n−1−x0−j0 (all < n).
+        let (x, m) = (x0 + j0, n - TEX - x0 - j0);
+        // SAFETY: `x + 4 ≤ x0 + len ≤ n` and `m + 4 ≤ n`, rows hold `3n` floats (asserted), and
+        // the class rows' lanes `k·st + c·LANES .. + LANES` lie in `folds` (asserted).
+        let a = planes4::<false>(rows.top.as_ptr().add(3 * x));
+        let b = planes4::<true>(rows.top.as_ptr().add(3 * m));
+        let (cc, d) = match rows.bot {
+            Some(bot) => (planes4::<false>(bot.as_ptr().add(3 * x)), planes4::<true>(bot.as_ptr().add(3 * m))),
+            None => ([_mm256_setzero_pd(); 3], [_mm256_setzero_pd(); 3]),
+        };
+        for ch in 0..3 {
+            let (s1, d1) = (_mm256_add_pd(a[ch], b[ch]), _mm256_sub_pd(a[ch], b[ch]));
+            let (s2, d2) = (_mm256_add_pd(cc[ch], d[ch]), _mm256_sub_pd(cc[ch], d[ch]));
+            let o = out.add(c * LANES + TEX * ch);
+            _mm256_storeu_pd(o, _mm256_add_pd(s1, s2));
+            _mm256_storeu_pd(o.add(st), _mm256_add_pd(d1, d2));
+            _mm256_storeu_pd(o.add(2 * st), _mm256_sub_pd(s1, s2));
+            _mm256_storeu_pd(o.add(3 * st), _mm256_sub_pd(d1, d2));
+        }
+    }
+}
+
+/// The folded class rows of one span (see [`load_fold_chunk_scalar`]), vectorized where the CPU
+/// has AVX2.
+#[allow(clippy::too_many_arguments)]
+fn load_fold(simd: bool, rows: &RowPair, n: usize, x0: usize, len: usize, off: usize, chunks: usize, folds: &mut [f64], st: usize) {
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        // SAFETY: `simd` is true only where the CPU has AVX2 (checked at run time).
+        return unsafe { load_fold_avx2(rows, n, x0, len, off, chunks, folds, st) };
+    }
+    let _ = simd;
+    for c in 0..chunks {
+        load_fold_chunk_scalar(rows, n, x0, len, off, c, folds, st);
     }
 }
 
@@ -304,14 +410,15 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
                     let len = x1 - x0;
                     let chunks = len.div_ceil(TEX);
                     eval_basis_batch_serial(lmax, &dirs[x0..x1], &mut ybuf[..len * nc]).expect("lmax checked");
+                    // Chunk-major table: texel j, function i at ((j / TEX)·npad + i)·TEX + j % TEX;
+                    // the texels past `len` of the last chunk and the padding functions are 0.
+                    tab[..chunks * npad * TEX].fill(0.0);
                     for (j, yj) in ybuf[..len * nc].chunks_exact(nc).enumerate() {
                         let wj = wts[x0 + j];
+                        let t = &mut tab[(j / TEX) * npad * TEX + j % TEX..];
                         for i in 0..nc {
-                            tab[i * span + j] = yj[i] * wj;
+                            t[i * TEX] = yj[i] * wj;
                         }
-                    }
-                    for i in 0..nc {
-                        tab[i * span + len..(i + 1) * span].fill(0.0);
                     }
                     // The mirrors of columns x0..x1: n−x1 .. min(n−x0, n/2) reversed (the middle
                     // column of an odd n is its own mirror, counted once, on the right), from
@@ -320,21 +427,9 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
                     let off = len - (hi - lo);
                     for (k, ins) in inst.iter().enumerate() {
                         let im = &map.images()[ins.img];
-                        let (top, bot) = (im.row(ins.y0 + b), im.row(ins.y0 + bottom));
-                        fn seg(row: &[f32], x: usize, a: usize, z: usize) -> &[f32] {
-                            &row[3 * (x + a)..3 * (x + z)]
-                        }
-                        let seg = |row, a, z| seg(row, ins.x0, a, z);
-                        let st = 3 * span;
-                        load_planes(seg(top, x0, x1), false, 0, chunks, &mut folds[..st]);
-                        load_planes(seg(top, lo, hi), true, off, chunks, &mut folds[st..2 * st]);
-                        if bottom != b {
-                            load_planes(seg(bot, x0, x1), false, 0, chunks, &mut folds[2 * st..3 * st]);
-                            load_planes(seg(bot, lo, hi), true, off, chunks, &mut folds[3 * st..4 * st]);
-                        } else {
-                            folds[2 * st..].fill(0.0);
-                        }
-                        fold4(&mut folds, st, chunks * LANES);
+                        let cols = 3 * ins.x0..3 * (ins.x0 + n);
+                        let rows = RowPair { top: &im.row(ins.y0 + b)[cols.clone()], bot: (bottom != b).then(|| &im.row(ins.y0 + bottom)[cols]) };
+                        load_fold(fma, &rows, n, x0, len, off, chunks, &mut folds, 3 * span);
                         span_dots(fma, &folds, &cls, &tab, span, chunks, &mut acc[k * npad..(k + 1) * npad]);
                     }
                     x0 = x1;
