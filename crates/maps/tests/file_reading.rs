@@ -206,3 +206,243 @@ fn rgbe_decoded_in_parallel_equals_the_image_crate_on_the_real_probes() {
         }
     }
 }
+
+// ---- Radiance RGBE streamed through a bounded buffer (issue 17, part 1) ----
+
+/// A reader that hands out its bytes a few at a time (1 to 13 per call, cycling), like a pipe
+/// or a slow disk: reads that stop short of the buffer and of scanline ends.
+struct Trickle<'a> {
+    bytes: &'a [u8],
+    calls: usize,
+}
+
+impl std::io::Read for Trickle<'_> {
+    fn read(&mut self, out: &mut [u8]) -> std::io::Result<usize> {
+        self.calls += 1;
+        let n = (1 + self.calls % 13).min(out.len()).min(self.bytes.len());
+        out[..n].copy_from_slice(&self.bytes[..n]);
+        self.bytes = &self.bytes[n..];
+        Ok(n)
+    }
+}
+
+/// `read_stream` over `bytes` with a `buffer`-byte buffer, fed by [`Trickle`] or all at once.
+fn rgbe_stream(bytes: &[u8], name: &str, decoding: shlight_maps::io::hdr::RgbeDecoding, buffer: usize, trickle: bool) -> Result<Image, String> {
+    use shlight_maps::io::hdr::read_stream;
+    let p = Path::new(name);
+    let r = if trickle {
+        read_stream(Trickle { bytes, calls: 0 }, bytes.len() as u64, p, decoding, buffer)
+    } else {
+        read_stream(bytes, bytes.len() as u64, p, decoding, buffer)
+    };
+    r.map_err(|e| e.to_string())
+}
+
+/// RGBE to a float from the format's definition, in f64 (exact, then exact in f32): mantissa
+/// `m`, exponent byte `e`, `(m + half)·2^(e−136)`, black for `e = 0`.
+fn rgbe_reference(m: u8, e: u8, half: f64) -> f32 {
+    if e == 0 {
+        0.0
+    } else {
+        ((m as f64 + half) * 2f64.powi(e as i32 - 136)) as f32
+    }
+}
+
+/// New-style RLE of one scanline, written here from the format's definition (independently of
+/// the crate's writer): `2 2 W/256 W%256`, then per channel runs `(128 + n, v)` of 3 to 127
+/// equal bytes and literal packets `(n, n bytes)` of at most 128.
+fn rle_scanline(px: &[[u8; 4]]) -> Vec<u8> {
+    let w = px.len();
+    let mut out = vec![2, 2, (w >> 8) as u8, (w & 0xff) as u8];
+    for c in 0..4 {
+        let p: Vec<u8> = px.iter().map(|q| q[c]).collect();
+        let mut x = 0;
+        let mut lit: Vec<u8> = Vec::new();
+        let flush = |lit: &mut Vec<u8>, out: &mut Vec<u8>| {
+            for chunk in lit.chunks(128) {
+                out.push(chunk.len() as u8);
+                out.extend_from_slice(chunk);
+            }
+            lit.clear();
+        };
+        while x < w {
+            let mut n = 1;
+            while x + n < w && n < 127 && p[x + n] == p[x] {
+                n += 1;
+            }
+            if n >= 3 {
+                flush(&mut lit, &mut out);
+                out.extend_from_slice(&[128 + n as u8, p[x]]);
+                x += n;
+            } else {
+                lit.push(p[x]);
+                x += 1;
+            }
+        }
+        flush(&mut lit, &mut out);
+    }
+    out
+}
+
+/// Flat pixels, a repeated pixel written as an old-style `(1,1,1,n)` repeat.
+fn flat_scanline(px: &[[u8; 4]]) -> Vec<u8> {
+    let mut out = Vec::new();
+    let mut x = 0;
+    while x < px.len() {
+        out.extend_from_slice(&px[x]);
+        let mut n = 0;
+        while x + 1 + n < px.len() && n < 255 && px[x + 1 + n] == px[x] {
+            n += 1;
+        }
+        if n > 0 {
+            out.extend_from_slice(&[1, 1, 1, n as u8]);
+        }
+        x += 1 + n;
+    }
+    out
+}
+
+#[test]
+fn rgbe_every_exponent_and_orientation_streamed_equals_the_definition() {
+    use shlight_maps::io::hdr::{decode_with, RgbeDecoding};
+    // 16×32 pixels: exponent bytes cycle through all 256 (row 0 holds the subnormal scales of
+    // e = 1..10), every fifth pixel black (e = 0) with non-zero mantissas, runs of equal
+    // mantissas and exponents next to literals.
+    let (w, h) = (16usize, 32usize);
+    let px = |x: usize, y: usize| -> [u8; 4] {
+        let k = x + w * y;
+        let e = if k % 5 == 3 { 0 } else { (k % 256) as u8 };
+        let run = x / 4 % 2 == 0; // 4-pixel runs of one value in r
+        [if run { 200 } else { (k * 37 % 256) as u8 }, (k * 91 + 5) as u8, 255 - (k % 256) as u8, e]
+    };
+    for res in ["-Y 32 +X 16", "+Y 32 +X 16", "-Y 32 -X 16", "+Y 32 -X 16", "+X 16 -Y 32", "-X 16 +Y 32", "+X 16 +Y 32", "-X 16 -Y 32"] {
+        let t: Vec<&str> = res.split(' ').collect();
+        let (n1, n2): (usize, usize) = (t[1].parse().unwrap(), t[3].parse().unwrap());
+        let mut b = format!("#?RADIANCE\n# by hand\nFORMAT=32-bit_rle_rgbe\n\n{res}\n").into_bytes();
+        for a in 0..n1 {
+            // Scanline a, pixel j: `-Y`/`+X` count from the top/left, `+Y`/`-X` from the bottom/right.
+            let line: Vec<[u8; 4]> = (0..n2)
+                .map(|j| {
+                    let along = |axis: &str, i: usize, n: usize| if axis.starts_with('-') ^ axis.ends_with('X') { i } else { n - 1 - i };
+                    let (ia, ib) = (along(t[0], a, n1), along(t[2], j, n2));
+                    if t[0].ends_with('Y') { px(ib, ia) } else { px(ia, ib) }
+                })
+                .collect();
+            // RLE where it applies (scanlines of 8 to 32767 pixels), every third one flat.
+            b.extend(if a % 3 == 2 { flat_scanline(&line) } else { rle_scanline(&line) });
+        }
+        for (decoding, half) in [(RgbeDecoding::Midpoint, 0.5), (RgbeDecoding::Truncated, 0.0)] {
+            let mem = decode_with(&b, Path::new("o.hdr"), decoding).unwrap();
+            assert_eq!((mem.width(), mem.height()), (w, h), "{res}");
+            for y in 0..h {
+                for x in 0..w {
+                    let p = px(x, y);
+                    let want = [0, 1, 2].map(|c| rgbe_reference(p[c], p[3], half));
+                    assert_eq!(mem.get(x, y).map(f32::to_bits), want.map(f32::to_bits), "{res} {decoding:?} ({x}, {y}): {p:?}");
+                }
+            }
+            // Buffers smaller than a scanline, and a few scanlines; whole and trickled reads.
+            for buffer in [1, 7, 64, 150, 1000] {
+                for trickle in [false, true] {
+                    let s = rgbe_stream(&b, "o.hdr", decoding, buffer, trickle).unwrap();
+                    assert!(s == mem, "{res} {decoding:?}: buffer {buffer}, trickle {trickle}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn rgbe_streamed_through_small_buffers_equals_the_image_crate_on_real_probes() {
+    // Scanlines straddle every refill; the `image` crate is the independent reference for the
+    // truncated decoding, the in-memory decoder for the default.
+    use shlight_maps::io::hdr::{decode_with, RgbeDecoding};
+    for name in ["probulator_grace_latlong.hdr", "grace_cross.hdr"] {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes").join(name);
+        let bytes = std::fs::read(&p).unwrap();
+        let theirs = image::load_from_memory_with_format(&bytes, image::ImageFormat::Hdr).unwrap().to_rgb32f();
+        let mid = decode_with(&bytes, Path::new(name), RgbeDecoding::Midpoint).unwrap();
+        for (buffer, trickle) in [(100, true), (4099, false), (65536, true)] {
+            let t = rgbe_stream(&bytes, name, RgbeDecoding::Truncated, buffer, trickle).unwrap();
+            assert!(t.data() == theirs.as_raw().as_slice(), "{name}: buffer {buffer}");
+            let m = rgbe_stream(&bytes, name, RgbeDecoding::Midpoint, buffer, trickle).unwrap();
+            assert!(m == mid, "{name}: buffer {buffer}");
+        }
+    }
+}
+
+#[test]
+fn rgbe_a_header_and_a_scanline_longer_than_the_buffer_still_read() {
+    use shlight_maps::io::hdr::{decode_with, RgbeDecoding};
+    // A 3000-byte comment line, scanlines of 300 pixels (~1.2 KB): the buffer grows for both.
+    let line: Vec<[u8; 4]> = (0..300).map(|x| [(x * 7 % 256) as u8, (x % 256) as u8, 3, 120 + (x % 9) as u8]).collect();
+    let mut b = format!("#?RADIANCE\n# {}\nFORMAT=32-bit_rle_rgbe\n\n-Y 3 +X 300\n", "c".repeat(3000)).into_bytes();
+    for _ in 0..3 {
+        b.extend(rle_scanline(&line));
+    }
+    let mem = decode_with(&b, Path::new("long.hdr"), RgbeDecoding::Midpoint).unwrap();
+    assert_eq!(mem.get(299, 2), [0, 1, 2].map(|c| rgbe_reference(line[299][c], line[299][3], 0.5)));
+    for buffer in [16, 512] {
+        assert!(rgbe_stream(&b, "long.hdr", RgbeDecoding::Midpoint, buffer, true).unwrap() == mem, "buffer {buffer}");
+    }
+}
+
+#[test]
+fn rgbe_cut_at_and_around_a_buffer_boundary_gives_the_in_memory_error_naming_the_file() {
+    use shlight_maps::io::hdr::{decode_with, RgbeDecoding, STREAM_BUFFER_BYTES};
+    let bytes = std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes/grace_probe.hdr")).unwrap();
+    assert!(bytes.len() > STREAM_BUFFER_BYTES + 5000);
+    let d = temp_dir("rgbe-cut");
+    let p = d.join("cut.hdr");
+    // From the file (read_image streams through STREAM_BUFFER_BYTES): cuts at the end of the
+    // first buffer and next to it, inside a scanline.
+    for cut in [STREAM_BUFFER_BYTES - 1, STREAM_BUFFER_BYTES, STREAM_BUFFER_BYTES + 1, STREAM_BUFFER_BYTES + 1234] {
+        let want = decode_with(&bytes[..cut], &p, RgbeDecoding::Midpoint).unwrap_err().to_string();
+        assert!(want.starts_with(&format!("{}: truncated or corrupt: scanline ", p.display())), "{want}");
+        std::fs::write(&p, &bytes[..cut]).unwrap();
+        let got = io::read_image(&p).unwrap_err().to_string();
+        assert_eq!(got, want, "cut at {cut}");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+    // Small buffers: a cut at every multiple of the buffer in the first scanlines, and a byte
+    // flipped into a bad count a few buffers in (corrupt, not short: reported at once).
+    let head = bytes.windows(2).position(|w| w == b"\n-").unwrap() + 1;
+    let head = head + bytes[head..].iter().position(|&b| b == b'\n').unwrap() + 1;
+    let buffer = 256;
+    for k in 1..12 {
+        let cut = head + k * buffer + 3;
+        let cut_bytes = &bytes[..cut];
+        let want = decode_with(cut_bytes, Path::new("cut.hdr"), RgbeDecoding::Midpoint).unwrap_err().to_string();
+        for cut_at_boundary in [cut, cut - 3] {
+            let c = &bytes[..cut_at_boundary];
+            let want = if cut_at_boundary == cut { want.clone() } else { decode_with(c, Path::new("cut.hdr"), RgbeDecoding::Midpoint).unwrap_err().to_string() };
+            for trickle in [false, true] {
+                assert_eq!(rgbe_stream(c, "cut.hdr", RgbeDecoding::Midpoint, buffer, trickle).unwrap_err(), want, "cut at {cut_at_boundary}");
+            }
+        }
+    }
+    let mut bad = bytes.clone();
+    // The first count byte of scanline 10's red plane, made a zero literal count.
+    let mut at = head;
+    for _ in 0..9 {
+        // Skip a scanline: 4 header bytes, then per channel packets up to 1000 pixels.
+        at += 4;
+        for _ in 0..4 {
+            let mut x = 0;
+            while x < 1000 {
+                let c = bad[at] as usize;
+                if c > 128 {
+                    at += 2;
+                    x += c - 128;
+                } else {
+                    at += 1 + c;
+                    x += c;
+                }
+            }
+        }
+    }
+    bad[at + 4] = 0;
+    let want = decode_with(&bad, Path::new("bad.hdr"), RgbeDecoding::Midpoint).unwrap_err().to_string();
+    assert_eq!(want, "bad.hdr: truncated or corrupt: scanline 10 of 1000: a bad literal count");
+    assert_eq!(rgbe_stream(&bad, "bad.hdr", RgbeDecoding::Midpoint, buffer, true).unwrap_err(), want);
+}

@@ -9,7 +9,16 @@
 //! mantissa step over a mantissa of 128…255); [`RgbeDecoding::Truncated`] gives their values.
 //! The writer truncates like `setcolr`, so that a write–read round trip has no bias. The
 //! `EXPOSURE=` header line is ignored, as those readers do.
+//!
+//! Two entry points share one decoder: [`decode`] (the file's bytes in memory) and
+//! [`read_stream`] (a reader streamed through a bounded buffer, so that a file is never held
+//! whole besides its pixels). Either way the scanlines in the bytes at hand are first located
+//! and checked in file order (the counts of the runs are read, not their pixels; the same
+//! errors, first one first), then that block of scanlines is decoded in parallel straight into
+//! its image rows: each scanline's four channel planes with slice fills and copies, then one
+//! conversion pass per row to floats.
 use crate::{Image, MapError};
+use std::io::Read;
 use std::path::Path;
 
 /// How RGBE mantissas become floats.
@@ -30,7 +39,160 @@ pub fn decode(bytes: &[u8], file: &Path) -> Result<Image, MapError> {
 
 /// [`decode`] with the mantissa decoding chosen.
 pub fn decode_with(bytes: &[u8], file: &Path, decoding: RgbeDecoding) -> Result<Image, MapError> {
+    decode_window(&mut MemoryWindow { rest: bytes }, bytes.len() as u64, file, decoding)
+}
+
+/// The buffer [`crate::io::read_image`] streams an RGBE file through: 1 MiB, about 110
+/// scanlines of a 4096-wide RLE lat-long, 1 % of its decoded image (it grows, doubling, only
+/// for a header or a single scanline longer than that).
+pub const STREAM_BUFFER_BYTES: usize = 1 << 20;
+
+/// Decode an RGBE file from `reader` (read from its start) through a buffer of
+/// `buffer_bytes` (refilled as its scanlines are decoded; grown only when one header or
+/// scanline does not fit), with the same results and the same errors as [`decode_with`] on
+/// the same bytes. `file_len` is the file's length, which the header's size is checked against
+/// before the image is allocated (as [`decode_with`] checks the bytes it is given); `file` names
+/// the file in errors. A reader that yields more than [`crate::limits::MAX_IMAGE_FILE_BYTES`]
+/// (a file that grows while it is read) is refused.
+pub fn read_stream<R: Read>(reader: R, file_len: u64, file: &Path, decoding: RgbeDecoding, buffer_bytes: usize) -> Result<Image, MapError> {
+    let mut w = ReaderWindow {
+        reader,
+        buf: Vec::new(),
+        lo: 0,
+        hi: 0,
+        eof: false,
+        read_total: 0,
+        first_size: buffer_bytes.max(64),
+        file,
+    };
+    w.refill()?;
+    decode_window(&mut w, file_len, file, decoding)
+}
+
+/// The input as a window of bytes that starts at the decoder's position: all of it (in memory)
+/// or a buffer refilled from a reader.
+trait Window {
+    /// The bytes from the current position that are at hand.
+    fn bytes(&self) -> &[u8];
+    /// Whether [`Window::bytes`] runs to the end of the input.
+    fn at_end(&self) -> bool;
+    /// Move the position `n` bytes on (`n <= bytes().len()`).
+    fn consume(&mut self, n: usize);
+    /// Make more bytes after the current ones available, or learn that there are none
+    /// ([`Window::at_end`]); called only when not at the end.
+    fn refill(&mut self) -> Result<(), MapError>;
+}
+
+/// The whole input in memory: always at its end.
+struct MemoryWindow<'a> {
+    rest: &'a [u8],
+}
+
+impl Window for MemoryWindow<'_> {
+    fn bytes(&self) -> &[u8] {
+        self.rest
+    }
+    fn at_end(&self) -> bool {
+        true
+    }
+    fn consume(&mut self, n: usize) {
+        self.rest = &self.rest[n..];
+    }
+    fn refill(&mut self) -> Result<(), MapError> {
+        Ok(())
+    }
+}
+
+/// A reader seen through `buf[lo..hi]`.
+struct ReaderWindow<'a, R> {
+    reader: R,
+    buf: Vec<u8>,
+    lo: usize,
+    hi: usize,
+    eof: bool,
+    /// Bytes read so far (refused past the image file cap).
+    read_total: u64,
+    /// The buffer's size at the first fill.
+    first_size: usize,
+    file: &'a Path,
+}
+
+impl<R: Read> Window for ReaderWindow<'_, R> {
+    fn bytes(&self) -> &[u8] {
+        &self.buf[self.lo..self.hi]
+    }
+    fn at_end(&self) -> bool {
+        self.eof
+    }
+    fn consume(&mut self, n: usize) {
+        assert!(n <= self.hi - self.lo);
+        self.lo += n;
+    }
+    fn refill(&mut self) -> Result<(), MapError> {
+        use std::io::{Error, ErrorKind};
+        let io_err = |source| MapError::Io { file: self.file.to_path_buf(), source };
+        // Keep the unconsumed bytes (a partial header or scanline) at the front.
+        self.buf.copy_within(self.lo..self.hi, 0);
+        self.hi -= self.lo;
+        self.lo = 0;
+        if self.hi == self.buf.len() {
+            // Full of one unfinished header or scanline (or the first fill): grow.
+            let size = (2 * self.buf.len()).max(self.first_size);
+            self.buf
+                .try_reserve_exact(size - self.buf.len())
+                .map_err(|_| io_err(Error::new(ErrorKind::OutOfMemory, format!("cannot allocate {size} bytes to read the file"))))?;
+            self.buf.resize(size, 0);
+        }
+        while self.hi < self.buf.len() {
+            match self.reader.read(&mut self.buf[self.hi..]) {
+                Ok(0) => {
+                    self.eof = true;
+                    break;
+                }
+                Ok(n) => {
+                    self.hi += n;
+                    self.read_total += n as u64;
+                }
+                Err(e) if e.kind() == ErrorKind::Interrupted => {}
+                Err(e) => return Err(io_err(e)),
+            }
+        }
+        let max = crate::limits::MAX_IMAGE_FILE_BYTES;
+        if self.read_total > max {
+            return Err(io_err(Error::new(
+                ErrorKind::InvalidData,
+                format!("the file grew past the {max} bytes an image file may have while it was read"),
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// What the header and resolution line say.
+#[derive(Clone, Copy, Debug)]
+struct Header {
+    /// Scanlines, and pixels per scanline (the resolution line's first and second numbers).
+    n1: usize,
+    n2: usize,
+    /// Scanlines are image rows (`±Y N ±X M`); else columns (`±X N ±Y M`).
+    rows: bool,
+    /// The signs of the first and second axis (`+` true).
+    plus1: bool,
+    plus2: bool,
+    width: usize,
+    height: usize,
+    /// Bytes of the header and the resolution line (where the first scanline starts).
+    len: usize,
+}
+
+/// Parse the header and resolution line at the start of `bytes`: the whole input, or with
+/// `complete` false a prefix of it, where running out of bytes is `Ok(None)` ("read more").
+/// Errors as found in file order; the image size is checked against the cap.
+fn parse_header(bytes: &[u8], complete: bool, file: &Path) -> Result<Option<Header>, MapError> {
     let err = |m: String| MapError::format(file, m);
+    if bytes.len() < 2 && !complete {
+        return Ok(None);
+    }
     if !bytes.starts_with(b"#?") {
         return Err(err("wrong magic: a Radiance .hdr file starts with '#?' (e.g. '#?RADIANCE')".into()));
     }
@@ -44,7 +206,9 @@ pub fn decode_with(bytes: &[u8], file: &Path, decoding: RgbeDecoding) -> Result<
         Some(line.strip_suffix(b"\r").unwrap_or(line))
     };
     loop {
-        let line = next_line(&mut pos).ok_or_else(|| err("truncated: the header has no end (no empty line)".into()))?;
+        let Some(line) = next_line(&mut pos) else {
+            return if complete { Err(err("truncated: the header has no end (no empty line)".into())) } else { Ok(None) };
+        };
         if line.is_empty() {
             break;
         }
@@ -58,7 +222,9 @@ pub fn decode_with(bytes: &[u8], file: &Path, decoding: RgbeDecoding) -> Result<
             }
         }
     }
-    let res = next_line(&mut pos).ok_or_else(|| err("truncated: no resolution line after the header".into()))?;
+    let Some(res) = next_line(&mut pos) else {
+        return if complete { Err(err("truncated: no resolution line after the header".into())) } else { Ok(None) };
+    };
     let res = String::from_utf8_lossy(res).to_string();
     let tok: Vec<&str> = res.split_whitespace().collect();
     let bad_res = || err(format!("bad resolution line '{res}' (expected e.g. '-Y 512 +X 1024')"));
@@ -84,88 +250,228 @@ pub fn decode_with(bytes: &[u8], file: &Path, decoding: RgbeDecoding) -> Result<
     if n1 == 0 || n2 == 0 {
         return Err(err(format!("zero size image ({res})")));
     }
-    let (width, height) = if a1 == 'Y' { (n2, n1) } else { (n1, n2) };
+    let rows = a1 == 'Y';
+    let (width, height) = if rows { (n2, n1) } else { (n1, n2) };
     crate::limits::check_image_size(width, height).map_err(|e| e.with_file(file))?;
+    Ok(Some(Header { n1, n2, rows, plus1, plus2, width, height, len: pos }))
+}
+
+/// The decoder: header, size check, then per window of bytes: locate and check the complete
+/// scanlines in it (in file order), decode them in parallel into the image, move on, refill.
+/// `total_len` is the input's length in bytes.
+fn decode_window<W: Window>(w: &mut W, total_len: u64, file: &Path, decoding: RgbeDecoding) -> Result<Image, MapError> {
+    let err = |m: String| MapError::format(file, m);
+    let hd = loop {
+        match parse_header(w.bytes(), w.at_end(), file)? {
+            Some(hd) => break hd,
+            None => w.refill()?,
+        }
+    };
+    let (n1, n2) = (hd.n1, hd.n2);
     // Every scanline takes at least min_scanline_bytes: a file that cannot hold them lies
     // about its size (found before the image is allocated). Within the cap, no overflow.
-    let present = bytes.len() - pos;
+    let present = total_len.saturating_sub(hd.len as u64);
     let need = n1 * min_scanline_bytes(n2);
-    if present < need {
+    if present < need as u64 {
+        let (width, height) = (hd.width, hd.height);
         return Err(err(format!(
             "the header claims {width}×{height} pixels but the file holds {present} bytes of pixel data \
              (truncated or corrupt: {n1} scanlines of {n2} pixels take at least {need})"
         )));
     }
-    // Pass 1: find where every scanline starts and ends, checking each as the decoder would
-    // (the same errors, in file order) but writing nothing; the runs' counts are read, not
-    // their pixels.
-    let data = &bytes[pos..];
-    let mut offsets = Vec::with_capacity(n1 + 1);
-    let mut rest = data;
-    offsets.push(0);
-    for a in 0..n1 {
-        walk_scanline::<false>(&mut rest, n2, &mut []).map_err(|m| err(format!("truncated or corrupt: scanline {} of {n1}: {m}", a + 1)))?;
-        offsets.push(data.len() - rest.len());
-    }
-    let mut img = Image::new(width, height).map_err(|e| e.with_file(file))?;
+    w.consume(hd.len);
+    let mut img = Image::new(hd.width, hd.height).map_err(|e| e.with_file(file))?;
     super::pfm::advise_huge_pages(img.data_mut());
-    let pow2 = pow2_table();
-    let half = if decoding == RgbeDecoding::Midpoint { 0.5 } else { 0.0 };
-    // Pass 2: decode the scanlines (valid, so decoding them cannot fail).
-    let decode_line = |a: usize, line: &mut Vec<[u8; 4]>| {
-        line.resize(n2, [0; 4]);
-        let mut src = &data[offsets[a]..offsets[a + 1]];
-        walk_scanline::<true>(&mut src, n2, line).expect("checked in pass 1");
-    };
-    if a1 == 'Y' {
-        // Scanlines are image rows (the usual `-Y H +X W`): rows in parallel.
-        use rayon::prelude::*;
-        img.data_mut().par_chunks_mut(3 * width).enumerate().for_each_init(Vec::new, |line, (y, row)| {
-            let a = if !plus1 { y } else { n1 - 1 - y };
-            decode_line(a, line);
-            for (b, px) in line.iter().enumerate() {
-                let x = if plus2 { b } else { n2 - 1 - b };
-                row[3 * x..3 * x + 3].copy_from_slice(&rgbe_to_float_with(*px, &pow2, half));
+    let conv = Conversion::new(decoding);
+    // offsets[k]..offsets[k + 1]: scanline `first + k`'s bytes in the window.
+    let mut offsets = Vec::new();
+    let mut next = 0; // the first scanline not yet decoded
+    while next < n1 {
+        let data = w.bytes();
+        let first = next;
+        offsets.clear();
+        offsets.push(0);
+        let mut rest = data;
+        while next < n1 {
+            match scan_scanline(&mut rest, n2) {
+                Ok(()) => offsets.push(data.len() - rest.len()),
+                // The scanline goes on past the bytes at hand: decode those before it, read more.
+                Err(e) if e.ran_out && !w.at_end() => break,
+                Err(e) => return Err(err(format!("truncated or corrupt: scanline {} of {n1}: {}", next + 1, e.message))),
             }
-        });
-    } else {
-        // Scanlines are columns: one at a time.
-        let mut line = Vec::new();
-        for a in 0..n1 {
-            decode_line(a, &mut line);
-            let x = if plus1 { a } else { n1 - 1 - a };
-            for (b, px) in line.iter().enumerate() {
-                let y = if !plus2 { b } else { n2 - 1 - b };
-                img.set(x, y, rgbe_to_float_with(*px, &pow2, half));
-            }
+            next += 1;
+        }
+        let used = *offsets.last().expect("offsets start with 0");
+        if next > first {
+            decode_block(&mut img, &hd, data, &offsets, first, &conv);
+            w.consume(used);
+        }
+        if next < n1 {
+            w.refill()?;
         }
     }
     Ok(img)
 }
 
+/// Decode scanlines `first..first + k` (their bytes `data[offsets[i]..offsets[i + 1]]`, checked
+/// by [`scan_scanline`]) into their place in the image: rows in parallel when scanlines are
+/// rows, one at a time when they are columns.
+fn decode_block(img: &mut Image, hd: &Header, data: &[u8], offsets: &[usize], first: usize, conv: &Conversion) {
+    use rayon::prelude::*;
+    let k = offsets.len() - 1;
+    let (n1, n2) = (hd.n1, hd.n2);
+    let line = |a: usize| &data[offsets[a - first]..offsets[a - first + 1]];
+    if hd.rows {
+        // `-Y`: scanline a is row a (top first); `+Y`: row n1 − 1 − a (bottom first). Either way
+        // scanlines first..first + k fill k consecutive rows from y0.
+        let y0 = if hd.plus1 { n1 - first - k } else { first };
+        let row_len = 3 * hd.width;
+        let rows = &mut img.data_mut()[y0 * row_len..(y0 + k) * row_len];
+        rows.par_chunks_mut(row_len).enumerate().for_each_init(
+            || vec![0u8; 4 * n2],
+            |planes, (i, row)| {
+                let y = y0 + i;
+                let a = if hd.plus1 { n1 - 1 - y } else { y };
+                decode_planes(line(a), n2, planes);
+                conv.row(planes, row, hd.plus2);
+            },
+        );
+    } else {
+        let mut planes = vec![0u8; 4 * n2];
+        let mut column = vec![0f32; 3 * n2];
+        for a in first..first + k {
+            decode_planes(line(a), n2, &mut planes);
+            // `-Y`: pixel b of the scanline is row b (top first); `+Y`: row n2 − 1 − b.
+            conv.row(&planes, &mut column, !hd.plus2);
+            let x = if hd.plus1 { a } else { n1 - 1 - a };
+            for (y, px) in column.chunks_exact(3).enumerate() {
+                img.set(x, y, [px[0], px[1], px[2]]);
+            }
+        }
+    }
+}
+
+/// Mantissas and exponents to floats: `c = (2m + h) · 2^(e−137)`, which is `(m + ½)·2^(e−136)`
+/// for `h = 1` (midpoint) and `m · 2^(e−136)` for `h = 0` (truncated); black for `e = 0`. Exact
+/// in f32 either way: `2m + h < 512` is an integer of at most 9 bits and `2^(e−137)` a power of
+/// two (subnormal below `e = 11`) whose products with it are representable.
+struct Conversion {
+    h: i32,
+    /// `2^(e−137)` for every exponent byte (0 for `e = 0`).
+    scale: [f32; 256],
+}
+
+impl Conversion {
+    fn new(decoding: RgbeDecoding) -> Self {
+        let scale = std::array::from_fn(|e| if e == 0 { 0.0 } else { (2.0f64).powi(e as i32 - 137) as f32 });
+        Conversion { h: (decoding == RgbeDecoding::Midpoint) as i32, scale }
+    }
+
+    /// One pixel from its mantissas and exponent byte.
+    #[inline]
+    fn pixel(&self, m: [u8; 3], e: u8) -> [f32; 3] {
+        let s = self.scale[e as usize];
+        m.map(|m| (2 * m as i32 + self.h) as f32 * s)
+    }
+
+    /// Convert one scanline's planes (`r`, `g`, `b`, `e`, each `n` bytes) to `n` RGB floats in
+    /// `out` (`3n`), pixel `b` to `out[3b..]` when `forward`, else to `out[3(n − 1 − b)..]`.
+    fn row(&self, planes: &[u8], out: &mut [f32], forward: bool) {
+        let n = planes.len() / 4;
+        let (r, rest) = planes.split_at(n);
+        let (g, rest) = rest.split_at(n);
+        let (b, e) = rest.split_at(n);
+        // Exponent bytes 1..=10 give subnormal scales, which the bit construction below does
+        // not make; rows with any (values below 2^-118, never in practice) take the table.
+        let tiny = e.iter().fold(false, |t, &e| t | (e.wrapping_sub(1) < 10));
+        if forward && !tiny {
+            row_fast(r, g, b, e, self.h, out);
+        } else {
+            for i in 0..n {
+                let x = if forward { i } else { n - 1 - i };
+                out[3 * x..3 * x + 3].copy_from_slice(&self.pixel([r[i], g[i], b[i]], e[i]));
+            }
+        }
+    }
+}
+
+/// [`Conversion::row`] for exponent bytes 0 or 11..=255, in order: `2^(e−137)` is built from
+/// its bits (biased exponent `e − 10`, masked to 0.0 for `e = 0`) so that the loop has no table
+/// look-up and no branch, and vectorizes.
+#[inline]
+fn row_fast(r: &[u8], g: &[u8], b: &[u8], e: &[u8], h: i32, out: &mut [f32]) {
+    let n = e.len();
+    let (r, g, b, out) = (&r[..n], &g[..n], &b[..n], &mut out[..3 * n]);
+    for (i, o) in out.chunks_exact_mut(3).enumerate() {
+        let e = e[i] as u32;
+        let s = f32::from_bits((e.wrapping_sub(10) << 23) & 0u32.wrapping_sub((e != 0) as u32));
+        o[0] = (2 * r[i] as i32 + h) as f32 * s;
+        o[1] = (2 * g[i] as i32 + h) as f32 * s;
+        o[2] = (2 * b[i] as i32 + h) as f32 * s;
+    }
+}
+
+/// Decode one scanline of `w` pixels, already checked by [`scan_scanline`] (so it is complete
+/// and well formed), into four planes: `planes[c·w..(c + 1)·w]` holds channel `c` (r, g, b, e).
+fn decode_planes(src: &[u8], w: usize, planes: &mut [u8]) {
+    let planes = &mut planes[..4 * w];
+    if is_rle(src, w) {
+        let mut i = 4;
+        for plane in planes.chunks_exact_mut(w) {
+            let mut x = 0;
+            while x < w {
+                let c = src[i] as usize;
+                if c > 128 {
+                    let n = c - 128;
+                    plane[x..x + n].fill(src[i + 1]);
+                    i += 2;
+                    x += n;
+                } else {
+                    // c >= 1: checked.
+                    plane[x..x + c].copy_from_slice(&src[i + 1..i + 1 + c]);
+                    i += 1 + c;
+                    x += c;
+                }
+            }
+        }
+        return;
+    }
+    // Flat pixels, with old-style (1,1,1,n) repeats of the previous pixel.
+    let mut x = 0;
+    let mut shift = 0;
+    for p in src.chunks_exact(4) {
+        if p[0] == 1 && p[1] == 1 && p[2] == 1 {
+            // Checked: not at the start, within the scanline, and shift < 64 where it matters.
+            let n = if shift < 64 { ((p[3] as u128) << shift) as usize } else { 0 };
+            for c in 0..4 {
+                let v = planes[c * w + x - 1];
+                planes[c * w + x..c * w + x + n].fill(v);
+            }
+            x += n;
+            shift += 8;
+        } else {
+            for c in 0..4 {
+                planes[c * w + x] = p[c];
+            }
+            x += 1;
+            shift = 0;
+        }
+    }
+}
+
+/// Whether a scanline of `w` pixels starting with `data` is new-style RLE.
+#[inline]
+fn is_rle(data: &[u8], w: usize) -> bool {
+    (8..0x8000).contains(&w) && data.len() >= 4 && data[0] == 2 && data[1] == 2 && data[2] & 0x80 == 0
+}
+
 /// RGBE to floats as `decoding` says.
 #[cfg(test)]
 fn rgbe_to_float(p: [u8; 4], decoding: RgbeDecoding) -> [f32; 3] {
-    rgbe_to_float_with(p, &pow2_table(), if decoding == RgbeDecoding::Midpoint { 0.5 } else { 0.0 })
+    Conversion::new(decoding).pixel([p[0], p[1], p[2]], p[3])
 }
 
-/// RGBE to floats: `(m + half) · 2^(e−136)`, black for `e = 0`. Exact in f32: m + 0.5 has 9
-/// significant bits and `pow2[e]` is a power of two in range.
-#[inline]
-fn rgbe_to_float_with(p: [u8; 4], pow2: &[f32; 256], half: f32) -> [f32; 3] {
-    if p[3] == 0 {
-        return [0.0; 3];
-    }
-    let f = pow2[p[3] as usize];
-    [(p[0] as f32 + half) * f, (p[1] as f32 + half) * f, (p[2] as f32 + half) * f]
-}
-
-/// `2^(e−136)` for every exponent byte `e` (entry 0 unused: black), exact.
-fn pow2_table() -> [f32; 256] {
-    std::array::from_fn(|e| (2.0f64).powi(e as i32 - 136) as f32)
-}
-
-/// The fewest bytes a scanline of `width` pixels can take in any encoding [`walk_scanline`]
+/// The fewest bytes a scanline of `width` pixels can take in any encoding [`scan_scanline`]
 /// accepts: new-style RLE (for `8 <= width < 32768`) is a 4-byte header and, per channel, runs of
 /// at most 127 equal bytes at 2 bytes each; flat pixels are 4 bytes each, but old-style
 /// `(1,1,1,n)` repeats after one literal pixel cover `n << 8k` more with the `k`-th repeat in a
@@ -185,50 +491,52 @@ pub fn min_scanline_bytes(width: usize) -> usize {
     }
 }
 
-fn take<'a>(data: &mut &'a [u8], n: usize) -> Result<&'a [u8], String> {
+/// Why a scanline is refused.
+#[derive(Debug)]
+struct ScanError {
+    message: String,
+    /// The bytes ran out (more of the file may complete the scanline); else it is corrupt.
+    ran_out: bool,
+}
+
+fn corrupt(message: &str) -> ScanError {
+    ScanError { message: message.into(), ran_out: false }
+}
+
+fn take<'a>(data: &mut &'a [u8], n: usize) -> Result<&'a [u8], ScanError> {
     if data.len() < n {
-        return Err(format!("needs {n} more bytes, {} left", data.len()));
+        return Err(ScanError { message: format!("needs {n} more bytes, {} left", data.len()), ran_out: true });
     }
     let (a, b) = data.split_at(n);
     *data = b;
     Ok(a)
 }
 
-/// Read one scanline of `w` pixels from the front of `data` (advancing it) into `line`, or with
-/// `WRITE` false only check and skip it (`line` unused, may be empty).
-fn walk_scanline<const WRITE: bool>(data: &mut &[u8], w: usize, line: &mut [[u8; 4]]) -> Result<(), String> {
-    if (8..0x8000).contains(&w) && data.len() >= 4 && data[0] == 2 && data[1] == 2 && data[2] & 0x80 == 0 {
+/// Check one scanline of `w` pixels at the front of `data` and skip it (advancing `data`): the
+/// counts of its runs are read, not their pixels.
+fn scan_scanline(data: &mut &[u8], w: usize) -> Result<(), ScanError> {
+    if is_rle(data, w) {
         let len = ((data[2] as usize) << 8) | data[3] as usize;
         if len != w {
-            return Err(format!("run-length scanline of width {len}, expected {w}"));
+            return Err(corrupt(&format!("run-length scanline of width {len}, expected {w}")));
         }
         *data = &data[4..];
-        for ch in 0..4 {
+        for _ in 0..4 {
             let mut x = 0;
             while x < w {
                 let c = take(data, 1)?[0] as usize;
                 if c > 128 {
                     let n = c - 128;
-                    let v = take(data, 1)?[0];
+                    take(data, 1)?;
                     if x + n > w {
-                        return Err("a run overruns the scanline".into());
-                    }
-                    if WRITE {
-                        for px in &mut line[x..x + n] {
-                            px[ch] = v;
-                        }
+                        return Err(corrupt("a run overruns the scanline"));
                     }
                     x += n;
                 } else {
                     if c == 0 || x + c > w {
-                        return Err("a bad literal count".into());
+                        return Err(corrupt("a bad literal count"));
                     }
-                    let src = take(data, c)?;
-                    if WRITE {
-                        for (px, v) in line[x..x + c].iter_mut().zip(src) {
-                            px[ch] = *v;
-                        }
-                    }
+                    take(data, c)?;
                     x += c;
                 }
             }
@@ -240,30 +548,19 @@ fn walk_scanline<const WRITE: bool>(data: &mut &[u8], w: usize, line: &mut [[u8;
     let mut shift = 0;
     while x < w {
         let p = take(data, 4)?;
-        let p = [p[0], p[1], p[2], p[3]];
         if p[0] == 1 && p[1] == 1 && p[2] == 1 {
             if x == 0 {
-                return Err("an old-style repeat at the start of a scanline".into());
+                return Err(corrupt("an old-style repeat at the start of a scanline"));
             }
             // The k-th repeat in a row counts in units of 2^(8k); past 2^56 any non-zero count
             // overruns every scanline, and a shift of 64 or more would overflow the word.
             let n = if shift < 64 { (p[3] as u128) << shift } else { u128::MAX };
             if n > (w - x) as u128 {
-                return Err("an old-style repeat overruns the scanline".into());
+                return Err(corrupt("an old-style repeat overruns the scanline"));
             }
-            let n = n as usize;
-            if WRITE {
-                let prev = line[x - 1];
-                for px in &mut line[x..x + n] {
-                    *px = prev;
-                }
-            }
-            x += n;
+            x += n as usize;
             shift += 8;
         } else {
-            if WRITE {
-                line[x] = p;
-            }
             x += 1;
             shift = 0;
         }

@@ -93,8 +93,9 @@ pub struct ReadImage {
 
 /// [`read_image`], also telling whether every texel is finite and non-negative
 /// ([`ReadImage::all_valid`]). PFM files are read row by row straight into the image (no copy
-/// of the file's bytes), OpenEXR streams from the file; the other formats are decoded from
-/// the file's bytes in memory.
+/// of the file's bytes), OpenEXR and Radiance RGBE stream from the file (RGBE through a buffer
+/// of [`hdr::STREAM_BUFFER_BYTES`]); the other formats are decoded from the file's bytes in
+/// memory.
 pub fn read_image_checked(path: &Path) -> Result<ReadImage, MapError> {
     use std::io::Read;
     let io_err = |source| MapError::Io { file: path.to_path_buf(), source };
@@ -113,6 +114,14 @@ pub fn read_image_checked(path: &Path) -> Result<ReadImage, MapError> {
                 let open = || std::fs::File::open(path).map(std::io::BufReader::new);
                 let (image, all_valid) = exr_io::decode_reader_checked(open, path)?;
                 return Ok(ReadImage { image, all_valid });
+            }
+            if n >= 2 && ImageFormat::from_magic(&head[..n]) == Some(ImageFormat::Hdr) {
+                // Radiance RGBE streams from the file through a bounded buffer (the file's bytes
+                // are never held whole besides the pixels), from its first byte.
+                use std::io::Seek;
+                f.seek(std::io::SeekFrom::Start(0)).map_err(io_err)?;
+                let image = hdr::read_stream(&mut f, meta.len(), path, hdr::RgbeDecoding::Midpoint, hdr::STREAM_BUFFER_BYTES)?;
+                return Ok(ReadImage { image, all_valid: true });
             }
             #[cfg(unix)]
             if n >= 3 && ImageFormat::from_magic(&head[..n]) == Some(ImageFormat::Pfm) {
