@@ -17,7 +17,7 @@
 //!   (any `N_s` works; powers of two are the nets). Both maps carry equal areas to equal measure,
 //!   so the weights are those of the stratified sets.
 use shlight_sh::rng::Rng;
-use shlight_sh::sobol::sobol_owen_2d;
+use shlight_sh::sobol::SobolPair;
 use std::f64::consts::PI;
 
 /// Salt that separates the glossy pass's streams from the diffuse pass's.
@@ -95,8 +95,11 @@ pub fn sobol_seed(rng: &mut Rng) -> u32 {
 /// `seed`) mapped to cosine-weighted directions about unit `n` (the map of [`cosine_hemisphere`]).
 pub fn cosine_hemisphere_sobol(n: [f32; 3], seed: u32, out: &mut [[f32; 3]]) {
     let (t, bt) = tangent_frame(n);
+    // `SobolPair::new(0, seed).point(k)` is `sobol_owen_2d(k, 0, seed)` with the seed's
+    // scrambles hashed once per set instead of once per point.
+    let pair = SobolPair::new(0, seed);
     for (k, o) in out.iter_mut().enumerate() {
-        let [u1, u2] = sobol_owen_2d(k as u32, 0, seed);
+        let [u1, u2] = pair.point(k as u32);
         let r = u1.sqrt();
         let phi = 2.0 * PI * u2;
         let (x, y, z) = ((r * phi.cos()) as f32, (r * phi.sin()) as f32, (1.0 - u1).max(0.0).sqrt() as f32);
@@ -107,8 +110,9 @@ pub fn cosine_hemisphere_sobol(n: [f32; 3], seed: u32, out: &mut [[f32; 3]]) {
 /// Fill `out` with the first `out.len()` Owen-scrambled Sobol points mapped to uniform directions
 /// over the sphere (the map of [`uniform_sphere`]: `z = 1 − 2u₁`, `φ = 2πu₂`).
 pub fn uniform_sphere_sobol(seed: u32, out: &mut [[f32; 3]]) {
+    let pair = SobolPair::new(0, seed);
     for (k, o) in out.iter_mut().enumerate() {
-        let [u1, u2] = sobol_owen_2d(k as u32, 0, seed);
+        let [u1, u2] = pair.point(k as u32);
         let z = 1.0 - 2.0 * u1;
         let phi = 2.0 * PI * u2;
         let s = (1.0 - z * z).max(0.0).sqrt();

@@ -208,26 +208,51 @@ impl EmbreeTracer {
         }
     }
 
-    /// The order in which the packets take a batch's rays: sorted by the Morton code of their
-    /// directions' octahedral map, so that each packet holds rays of nearby directions (a PRT
-    /// bake's batch is a stratified grid in (radius, angle) order, whose consecutive rays span a
-    /// quarter turn of azimuth). Batches of at most N rays keep their order. Only the speed depends
-    /// on the order: every ray's answer is a function of the ray alone.
-    fn packet_order<const N: usize>(rays: &[Ray], sort: bool, order: &mut Vec<(u32, u32)>) {
-        let sort = sort && rays.len() > N;
+    /// The order in which the packets take a batch's rays: grouped by the top bits of their
+    /// directions' Morton key ([`Ray::direction_key`]), so that each packet holds rays of nearby
+    /// directions (a PRT bake's batch is a stratified grid or a Sobol net in (radius, angle)
+    /// order, whose consecutive rays span a quarter turn of azimuth or the whole hemisphere).
+    /// A counting sort on `log2(len)` bits (at least 4, at most 12: about one ray per bucket),
+    /// rays of one bucket in index order; a full sort of the 32-bit keys gave the same speed at
+    /// several times the sorting cost. Batches of at most N rays, or with `sort` false, keep
+    /// their order. Only the speed depends on the order: every ray's answer is a function of the
+    /// ray alone.
+    fn packet_order<const N: usize>(rays: &[Ray], sort: bool, buf: &mut PacketOrder) {
+        let n = rays.len();
+        let order = &mut buf.order;
         order.clear();
-        order.extend(rays.iter().enumerate().map(|(i, r)| (if sort { r.direction_key() } else { 0 }, i as u32)));
-        if sort {
-            order.sort_unstable();
+        if !sort || n <= N {
+            order.extend(0..n as u32);
+            return;
+        }
+        let bits = n.next_power_of_two().trailing_zeros().clamp(4, ORDER_MAX_BITS);
+        let shift = 32 - bits;
+        let buckets = 1usize << bits;
+        let start = &mut buf.start;
+        start.clear();
+        start.resize(buckets + 1, 0);
+        buf.keys.clear();
+        buf.keys.extend(rays.iter().map(|r| (r.direction_key() >> shift) as u16));
+        for &k in &buf.keys {
+            start[k as usize + 1] += 1;
+        }
+        for b in 0..buckets {
+            start[b + 1] += start[b];
+        }
+        order.resize(n, 0);
+        for (i, &k) in buf.keys.iter().enumerate() {
+            let at = &mut start[k as usize];
+            order[*at as usize] = i as u32;
+            *at += 1;
         }
     }
 
     /// Fill the packet with the rays `idx` (at most N); invalid rays stay inactive lanes
     /// (`valid` 0). Returns whether any lane is active.
     #[inline(always)]
-    fn fill_packet<const N: usize>(rays: &[Ray], idx: &[(u32, u32)], p: &mut sys::RTCRayPacket<N>, valid: &mut [i32; N]) -> bool {
+    fn fill_packet<const N: usize>(rays: &[Ray], idx: &[u32], p: &mut sys::RTCRayPacket<N>, valid: &mut [i32; N]) -> bool {
         let mut any = false;
-        for (lane, &(_, i)) in idx.iter().enumerate() {
+        for (lane, &i) in idx.iter().enumerate() {
             let r = &rays[i as usize];
             if !r.is_valid() {
                 continue;
@@ -249,16 +274,16 @@ impl EmbreeTracer {
     /// Packets of N rays: the batch sorted by direction first when `sort` (see
     /// [`EmbreeTracer::packet_order`]), else in the caller's order.
     fn occluded_packets<const N: usize>(&self, rays: &[Ray], sort: bool, out: &mut [bool]) {
-        PACKET_ORDER.with_borrow_mut(|order| {
-            Self::packet_order::<N>(rays, sort, order);
-            for idx in order.chunks(N) {
+        PACKET_ORDER.with_borrow_mut(|buf| {
+            Self::packet_order::<N>(rays, sort, buf);
+            for idx in buf.order.chunks(N) {
                 let mut p = sys::RTCRayPacket::<N>::zeroed();
                 let mut valid = [0i32; N];
                 if Self::fill_packet(rays, idx, &mut p, &mut valid) {
                     // SAFETY: the scene is committed and lives as long as self; N is 4, 8 or 16.
                     unsafe { sys::occluded_packet(&valid, self.scene, &mut p) };
                 }
-                for (lane, &(_, i)) in idx.iter().enumerate() {
+                for (lane, &i) in idx.iter().enumerate() {
                     out[i as usize] = valid[lane] != 0 && p.tfar[lane] == f32::NEG_INFINITY;
                 }
             }
@@ -266,16 +291,16 @@ impl EmbreeTracer {
     }
 
     fn closest_packets<const N: usize>(&self, rays: &[Ray], sort: bool, out: &mut [Option<Hit>]) {
-        PACKET_ORDER.with_borrow_mut(|order| {
-            Self::packet_order::<N>(rays, sort, order);
-            for idx in order.chunks(N) {
+        PACKET_ORDER.with_borrow_mut(|buf| {
+            Self::packet_order::<N>(rays, sort, buf);
+            for idx in buf.order.chunks(N) {
                 let mut rh = sys::RTCRayHitPacket::<N> { ray: sys::RTCRayPacket::zeroed(), hit: sys::RTCHitPacket::invalid() };
                 let mut valid = [0i32; N];
                 if Self::fill_packet(rays, idx, &mut rh.ray, &mut valid) {
                     // SAFETY: as above.
                     unsafe { sys::intersect_packet(&valid, self.scene, &mut rh) };
                 }
-                for (lane, &(_, i)) in idx.iter().enumerate() {
+                for (lane, &i) in idx.iter().enumerate() {
                     let hit = valid[lane] != 0 && rh.hit.geom_id[lane] != sys::RTC_INVALID_GEOMETRY_ID;
                     out[i as usize] =
                         hit.then(|| self.canonical_hit(&rays[i as usize], rh.hit.prim_id[lane], rh.hit.u[lane], rh.hit.v[lane], rh.ray.tfar[lane]));
@@ -316,9 +341,22 @@ impl EmbreeTracer {
     }
 }
 
+/// Key bits of the packet order's counting sort at most (4096 buckets).
+const ORDER_MAX_BITS: u32 = 12;
+
+/// The packet order of one batch ([`EmbreeTracer::packet_order`]) and its scratch.
+struct PacketOrder {
+    /// Per ray, its bucket (the top bits of its direction key).
+    keys: Vec<u16>,
+    /// Per bucket, the next free position in `order`.
+    start: Vec<u32>,
+    /// Ray indices in packet order.
+    order: Vec<u32>,
+}
+
 thread_local! {
-    /// Per-thread (key, ray index) buffer of the packet queries.
-    static PACKET_ORDER: std::cell::RefCell<Vec<(u32, u32)>> = const { std::cell::RefCell::new(Vec::new()) };
+    /// Per-thread buffers of the packet queries' order.
+    static PACKET_ORDER: std::cell::RefCell<PacketOrder> = const { std::cell::RefCell::new(PacketOrder { keys: Vec::new(), start: Vec::new(), order: Vec::new() }) };
 }
 
 #[cfg(not(embree4))]
