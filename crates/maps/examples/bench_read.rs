@@ -8,9 +8,69 @@
 //! `std::fs::read` of its bytes (into a fresh buffer), a `memcpy` of as many bytes as the decoded
 //! image holds (between two buffers already in memory: the copy's own speed, no page faults)
 //! and `io::read_image`; the decoding rate in MB/s of file bytes and of decoded (f32 RGB) bytes.
-use shlight_maps::io;
+//! For OpenEXR files a second table compares, from the file's bytes in memory, the fast path
+//! (`exr_io::decode_fast_path`) with the `exr` crate's reader alone (`exr_io::decode_exr_crate`)
+//! and checks that they give the same image bit for bit.
+//!
+//! Writing the OpenEXR files the benchmark reads (shlight itself writes ZIP only):
+//!
+//! ```text
+//! cargo run --release -p shlight-maps --example bench_read -- --write-exr IN OUT.exr none|zips|zip f32|f16
+//! ```
+//! reads IN (any format shlight reads) and writes it as RGB OpenEXR with that compression and
+//! sample type through the `exr` crate.
+use exr::prelude::*;
+use shlight_maps::io::{self, exr_io};
 use std::path::Path;
 use std::time::Instant;
+
+/// `--write-exr IN OUT none|zips|zip f32|f16`.
+fn write_exr(args: &[String]) {
+    let [input, output, compression, precision] = args else {
+        eprintln!("usage: bench_read --write-exr IN OUT.exr none|zips|zip f32|f16");
+        std::process::exit(2);
+    };
+    let compression = match compression.as_str() {
+        "none" => Compression::Uncompressed,
+        "zips" => Compression::ZIP1,
+        "zip" => Compression::ZIP16,
+        c => {
+            eprintln!("unknown compression {c} (none, zips or zip)");
+            std::process::exit(2);
+        }
+    };
+    let img = io::read_image(Path::new(input)).unwrap_or_else(|e| {
+        eprintln!("{e}");
+        std::process::exit(1);
+    });
+    let (w, h) = (img.width(), img.height());
+    let encoding = Encoding { compression, ..Encoding::SMALL_LOSSLESS };
+    let written = match precision.as_str() {
+        "f32" => {
+            let ch = SpecificChannels::rgb(|Vec2(x, y)| {
+                let p = img.get(x, y);
+                (p[0], p[1], p[2])
+            });
+            exr::image::Image::from_encoded_channels((w, h), encoding, ch).write().to_file(output)
+        }
+        "f16" => {
+            let ch = SpecificChannels::rgb(|Vec2(x, y)| {
+                let p = img.get(x, y);
+                (f16::from_f32(p[0]), f16::from_f32(p[1]), f16::from_f32(p[2]))
+            });
+            exr::image::Image::from_encoded_channels((w, h), encoding, ch).write().to_file(output)
+        }
+        p => {
+            eprintln!("unknown sample type {p} (f32 or f16)");
+            std::process::exit(2);
+        }
+    };
+    if let Err(e) = written {
+        eprintln!("{output}: {e}");
+        std::process::exit(1);
+    }
+    eprintln!("wrote {output}: {w}x{h} RGB {precision} {compression:?}");
+}
 
 fn best_median(mut v: Vec<f64>) -> (f64, f64) {
     v.sort_by(|a, b| a.partial_cmp(b).unwrap());
@@ -19,6 +79,9 @@ fn best_median(mut v: Vec<f64>) -> (f64, f64) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().map(String::as_str) == Some("--write-exr") {
+        return write_exr(&args[1..]);
+    }
     let mut reps = 7;
     let mut files = Vec::new();
     let mut it = args.iter();
@@ -67,6 +130,38 @@ fn main() {
             mbs(decoded, dm),
             mbs(decoded, mm),
             dm / mm
+        );
+    }
+    let exrs: Vec<&String> = files.iter().filter(|f| std::fs::read(f).is_ok_and(|b| b.starts_with(&exr_io::MAGIC))).collect();
+    if exrs.is_empty() {
+        return;
+    }
+    println!();
+    println!("| OpenEXR file (bytes in memory) | exr crate ms | fast path ms | exr crate / fast path | same bits |");
+    println!("|---|---|---|---|---|");
+    for f in exrs {
+        let p = Path::new(f);
+        let bytes = std::fs::read(p).unwrap();
+        let bits = |r: &(shlight_maps::Image, bool)| (r.0.width(), r.1, r.0.data().iter().map(|v| v.to_bits()).collect::<Vec<u32>>());
+        let same = match (exr_io::decode_exr_crate(&bytes, p), exr_io::decode_fast_path(&bytes)) {
+            (Ok(a), Ok(b)) => (bits(&a) == bits(&b)).to_string(),
+            (_, Err(why)) => format!("fast path declines: {why}"),
+            (Err(e), _) => format!("exr crate fails: {e}"),
+        };
+        let (mut te, mut tf) = (Vec::new(), Vec::new());
+        for _ in 0..reps {
+            let s = Instant::now();
+            drop(std::hint::black_box(exr_io::decode_exr_crate(&bytes, p)));
+            te.push(s.elapsed().as_secs_f64() * 1e3);
+            let s = Instant::now();
+            drop(std::hint::black_box(exr_io::decode_fast_path(&bytes)));
+            tf.push(s.elapsed().as_secs_f64() * 1e3);
+        }
+        let ((eb, em), (fb, fm)) = (best_median(te), best_median(tf));
+        println!(
+            "| {} | {eb:.1} ({em:.1}) | {fb:.1} ({fm:.1}) | {:.2} | {same} |",
+            p.file_name().unwrap().to_string_lossy(),
+            em / fm
         );
     }
 }

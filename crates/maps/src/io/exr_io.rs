@@ -2,10 +2,18 @@
 //! half, float or uint; alpha dropped; a missing alpha is fine), or a luminance-only `Y` layer;
 //! writes RGB, float or half, with lossless ZIP compression. Headers are checked against the
 //! cap and the file's length before any pixel is allocated ([`check_headers`]).
+//!
+//! The common files (one scan-line part, NONE, ZIPS or ZIP compression, RGB, RGBA or Y in f16
+//! or f32) are read by a fast path (`exr_io/fast.rs`: chunks in parallel, straight into the
+//! image's rows) with the same result bit for bit; every other file, and any file the fast path
+//! finds anything wrong with, goes through the `exr` crate's reader, which gives its result or
+//! its error.
 use crate::MapError;
 use exr::prelude::*;
 use std::io::Cursor;
 use std::path::Path;
+
+mod fast;
 
 pub const MAGIC: [u8; 4] = [0x76, 0x2f, 0x31, 0x01];
 
@@ -18,28 +26,54 @@ pub fn decode(bytes: &[u8], file: &Path) -> std::result::Result<crate::Image, Ma
 
 /// Decode from a seekable reader (a buffered file: the pixels are decompressed block by block
 /// straight into the [`crate::Image`], so a large EXR needs little more memory than its pixels).
-/// `open` is called again for each pass: the header check ([`check_headers`]), the RGB(A) read
-/// and the luminance-only fallback (a file that cannot be opened again is an I/O error).
+/// `open` is called again for each pass: the header check ([`check_headers`]), the fast path
+/// (once per worker thread), the RGB(A) read and the luminance-only fallback (a file that
+/// cannot be opened again is an I/O error).
 ///
 /// Every pixel of the image must come from a chunk of the file: the `exr` crate leaves the
 /// pixels of a chunk that is missing (an offset table entry repeated, a chunk with the wrong
 /// coordinates) at their initial value, so the reader tracks which were written and fails
 /// if any were not.
-pub fn decode_reader<R: std::io::Read + std::io::Seek>(
-    open: impl Fn() -> std::io::Result<R>,
+pub fn decode_reader<R: std::io::Read + std::io::Seek + Send>(
+    open: impl Fn() -> std::io::Result<R> + Sync,
     file: &Path,
 ) -> std::result::Result<crate::Image, MapError> {
     decode_reader_checked(open, file).map(|(im, _)| im)
 }
 
 /// [`decode_reader`], also telling whether every value is finite and non-negative (checked on
-/// each pixel as it is stored, see [`crate::io::ReadImage::all_valid`]).
-pub fn decode_reader_checked<R: std::io::Read + std::io::Seek>(
+/// each row or pixel as it is stored, see [`crate::io::ReadImage::all_valid`]).
+pub fn decode_reader_checked<R: std::io::Read + std::io::Seek + Send>(
+    open: impl Fn() -> std::io::Result<R> + Sync,
+    file: &Path,
+) -> std::result::Result<(crate::Image, bool), MapError> {
+    check_headers(open().map_err(|source| MapError::Io { file: file.to_path_buf(), source })?, file)?;
+    if let Ok(done) = fast::read(&open) {
+        return Ok(done);
+    }
+    decode_reader_exr_crate(open, file)
+}
+
+/// The fast path alone, on a file in memory: the image and whether every value is finite and
+/// non-negative, or why the fast path does not take the file (for tests and benchmarks: the
+/// readers fall back to the `exr` crate then). [`check_headers`] is not run.
+pub fn decode_fast_path(bytes: &[u8]) -> std::result::Result<(crate::Image, bool), String> {
+    fast::read(&|| Ok(Cursor::new(bytes))).map_err(|e| e.0)
+}
+
+/// The `exr` crate's reader alone, on a file in memory (no fast path; [`check_headers`] runs):
+/// the reference the fast path is tested against.
+pub fn decode_exr_crate(bytes: &[u8], file: &Path) -> std::result::Result<(crate::Image, bool), MapError> {
+    check_headers(Cursor::new(bytes), file)?;
+    decode_reader_exr_crate(|| Ok(Cursor::new(bytes)), file)
+}
+
+/// The `exr` crate's reader (after [`check_headers`]).
+fn decode_reader_exr_crate<R: std::io::Read + std::io::Seek>(
     open: impl Fn() -> std::io::Result<R>,
     file: &Path,
 ) -> std::result::Result<(crate::Image, bool), MapError> {
     let open = || open().map_err(|source| MapError::Io { file: file.to_path_buf(), source });
-    check_headers(open()?, file)?;
     let read = read()
         .no_deep_data()
         .largest_resolution_level()
