@@ -51,6 +51,103 @@ pub fn tangent_frame(n: [f32; 3]) -> ([f32; 3], [f32; 3]) {
     (t, bt)
 }
 
+/// The cosine-weighted map of [`cosine_hemisphere`]: `(u1, u2) ↦ x t + y b + z n` with
+/// `(x, y) = √u1 (cos 2πu2, sin 2πu2)` and `z = √(1 − u1)`, rounded to f32 before the frame.
+#[inline]
+fn cosine_dir(u1: f64, u2: f64, n: [f32; 3], t: [f32; 3], bt: [f32; 3]) -> [f32; 3] {
+    let r = u1.sqrt();
+    let phi = 2.0 * PI * u2;
+    let (x, y) = polar_f32(r, phi);
+    let z = (1.0 - u1).max(0.0).sqrt() as f32;
+    // Written out (not `[0, 1, 2].map`, which the compiler left as a call): the same operations.
+    [x * t[0] + y * bt[0] + z * n[0], x * t[1] + y * bt[1] + z * n[1], x * t[2] + y * bt[2] + z * n[2]]
+}
+
+/// `((r cos φ) as f32, (r sin φ) as f32)` with `r cos φ`, `r sin φ` evaluated in f64: **bit for
+/// bit** the value of that expression with the platform's `cos`/`sin` (the sets' definition), at
+/// a fraction of libm's cost. A polynomial `sin`/`cos` ([`polar_fast`]) is within a few f64 ulps
+/// of the true value, as is libm's (glibc: < 1 ulp), so their f64 products round to the same
+/// f32 unless the product lies within [`F32_TIE_MARGIN`] f64 ulps of a midpoint between two
+/// f32 values; those rare cases (about 4 in a million), and tiny or non-finite values, take
+/// libm's `cos`/`sin`. The unit test `polar_f32_is_the_libm_expression` compares both on
+/// millions of angles.
+#[inline]
+pub fn polar_f32(r: f64, phi: f64) -> (f32, f32) {
+    match polar_fast(r, phi) {
+        Some(xy) => xy,
+        None => ((r * phi.cos()) as f32, (r * phi.sin()) as f32),
+    }
+}
+
+/// f64 ulps from an f32 rounding midpoint below which [`polar_f32`] falls back to libm: far
+/// above the two approximations' disagreement (a few ulps).
+const F32_TIE_MARGIN: u64 = 1024;
+
+/// Whether an f64 value rounds to f32 the same way as every value within [`F32_TIE_MARGIN`]
+/// ulps of it: a normal f32 magnitude (2^-120 … 2^120) whose low 29 mantissa bits (the ones f32
+/// drops) are that far from the midpoint pattern 2^28. Moving across a power of two changes the
+/// low bits but not the rounding, whose only thresholds are the midpoints.
+#[inline]
+fn rounds_stably_to_f32(p: f64) -> bool {
+    let a = p.abs();
+    let low = p.to_bits() & ((1 << 29) - 1);
+    (a >= 7.52316384526264e-37 /* 2^-120 */ && a <= 1.329227995784916e36 /* 2^120 */) && low.abs_diff(1 << 28) > F32_TIE_MARGIN
+}
+
+/// `(r cos φ, r sin φ)` rounded to f32 for `φ ∈ [0, 8)`, or None where [`polar_f32`] must ask
+/// libm. Reduction to `|τ| ≤ π/4` by the quadrant q: `τ = (φ − q·P1) − q·P1t` (fdlibm's
+/// 33-bit `P1` and its tail `P1t`: `q·P1` is exact and so, by Sterbenz's lemma, is the
+/// subtraction, leaving an absolute error ~1e-26), then fdlibm's `__kernel_sin`/`__kernel_cos`
+/// polynomials (< 1 ulp on `|τ| ≤ π/4`). Results below 2^-20 in magnitude (φ near a multiple of
+/// π/2, where the reduction's absolute error would matter) go to libm.
+#[inline]
+fn polar_fast(r: f64, phi: f64) -> Option<(f32, f32)> {
+    const P1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of π/2
+    const P1T: f64 = 6.077_100_506_506_192_249_32e-11; // π/2 − P1
+    if !(phi >= 0.0 && phi < 8.0) {
+        return None;
+    }
+    let q = (phi * std::f64::consts::FRAC_2_PI + 0.5) as i32;
+    let qf = q as f64;
+    let tau = (phi - qf * P1) - qf * P1T;
+    let z = tau * tau;
+    // fdlibm __kernel_sin(τ, 0, 0).
+    let sin_t = {
+        const S1: f64 = -1.666_666_666_666_663_243_48e-01;
+        const S2: f64 = 8.333_333_333_322_489_461_24e-03;
+        const S3: f64 = -1.984_126_982_985_794_931_34e-04;
+        const S4: f64 = 2.755_731_370_707_006_767_89e-06;
+        const S5: f64 = -2.505_076_025_340_686_341_95e-08;
+        const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+        let v = z * tau;
+        let p = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+        tau + v * (S1 + z * p)
+    };
+    // fdlibm __kernel_cos(τ, 0).
+    let cos_t = {
+        const C1: f64 = 4.166_666_666_666_660_190_37e-02;
+        const C2: f64 = -1.388_888_888_887_410_957_49e-03;
+        const C3: f64 = 2.480_158_728_947_672_941_78e-05;
+        const C4: f64 = -2.755_731_435_139_066_330_35e-07;
+        const C5: f64 = 2.087_572_321_298_174_827_90e-09;
+        const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+        let p = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+        let hz = 0.5 * z;
+        let w = 1.0 - hz;
+        w + (((1.0 - w) - hz) + z * p)
+    };
+    // sin/cos of φ = τ + q·π/2.
+    let (c, s) = match q & 3 {
+        0 => (cos_t, sin_t),
+        1 => (-sin_t, cos_t),
+        2 => (-cos_t, -sin_t),
+        _ => (sin_t, -cos_t),
+    };
+    const TINY: f64 = 9.5367431640625e-07; // 2^-20
+    let (x, y) = (r * c, r * s);
+    (c.abs() >= TINY && s.abs() >= TINY && rounds_stably_to_f32(x) && rounds_stably_to_f32(y)).then(|| (x as f32, y as f32))
+}
+
 /// Fill `out` (length `a·b`) with stratified cosine-weighted directions about unit `n`, drawing the
 /// jitter from `rng` in cell order.
 pub fn cosine_hemisphere(n: [f32; 3], rng: &mut Rng, out: &mut [[f32; 3]]) {
@@ -61,10 +158,7 @@ pub fn cosine_hemisphere(n: [f32; 3], rng: &mut Rng, out: &mut [[f32; 3]]) {
         for j in 0..b {
             let u1 = (i as f64 + rng.next_f64()) / a as f64;
             let u2 = (j as f64 + rng.next_f64()) / b as f64;
-            let r = u1.sqrt();
-            let phi = 2.0 * PI * u2;
-            let (x, y, z) = ((r * phi.cos()) as f32, (r * phi.sin()) as f32, (1.0 - u1).max(0.0).sqrt() as f32);
-            out[k] = [0, 1, 2].map(|c| x * t[c] + y * bt[c] + z * n[c]);
+            out[k] = cosine_dir(u1, u2, n, t, bt);
             k += 1;
         }
     }
@@ -79,7 +173,8 @@ pub fn uniform_sphere(rng: &mut Rng, out: &mut [[f32; 3]]) {
             let z = 1.0 - 2.0 * (i as f64 + rng.next_f64()) / a as f64;
             let phi = 2.0 * PI * (j as f64 + rng.next_f64()) / b as f64;
             let s = (1.0 - z * z).max(0.0).sqrt();
-            out[k] = [(s * phi.cos()) as f32, (s * phi.sin()) as f32, z as f32];
+            let (x, y) = polar_f32(s, phi);
+            out[k] = [x, y, z as f32];
             k += 1;
         }
     }
@@ -100,10 +195,7 @@ pub fn cosine_hemisphere_sobol(n: [f32; 3], seed: u32, out: &mut [[f32; 3]]) {
     let pair = SobolPair::new(0, seed);
     for (k, o) in out.iter_mut().enumerate() {
         let [u1, u2] = pair.point(k as u32);
-        let r = u1.sqrt();
-        let phi = 2.0 * PI * u2;
-        let (x, y, z) = ((r * phi.cos()) as f32, (r * phi.sin()) as f32, (1.0 - u1).max(0.0).sqrt() as f32);
-        *o = [0, 1, 2].map(|c| x * t[c] + y * bt[c] + z * n[c]);
+        *o = cosine_dir(u1, u2, n, t, bt);
     }
 }
 
@@ -116,7 +208,8 @@ pub fn uniform_sphere_sobol(seed: u32, out: &mut [[f32; 3]]) {
         let z = 1.0 - 2.0 * u1;
         let phi = 2.0 * PI * u2;
         let s = (1.0 - z * z).max(0.0).sqrt();
-        *o = [(s * phi.cos()) as f32, (s * phi.sin()) as f32, z as f32];
+        let (x, y) = polar_f32(s, phi);
+        *o = [x, y, z as f32];
     }
 }
 
@@ -183,6 +276,40 @@ mod tests {
         let mean: Vec<f64> = (0..3).map(|k| a.iter().map(|d| d[k] as f64).sum::<f64>() / 256.0).collect();
         assert!(mean.iter().all(|m| m.abs() < 0.01), "{mean:?}");
         assert!(a.iter().all(|d| ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - 1.0).abs() < 1e-5));
+    }
+
+    /// The reference: the expression the sets were defined with, libm's cos and sin.
+    fn polar_libm(r: f64, phi: f64) -> (u32, u32) {
+        (((r * phi.cos()) as f32).to_bits(), ((r * phi.sin()) as f32).to_bits())
+    }
+
+    #[test]
+    fn polar_f32_is_the_libm_expression() {
+        let mut rng = Rng::new(17);
+        let mut fast = 0usize;
+        let count = 2_000_000;
+        for i in 0..count {
+            // The sets' arguments: r = √u1 (or a sphere's ring radius), φ = 2π·u2 with u2 a
+            // 32-bit fraction (Sobol) or a 53-bit one (stratified jitter).
+            let u2 = if i % 2 == 0 { (rng.next_u64() >> 32) as f64 / 4_294_967_296.0 } else { rng.next_f64() };
+            let r = rng.next_f64().sqrt();
+            let phi = 2.0 * std::f64::consts::PI * u2;
+            let (x, y) = polar_f32(r, phi);
+            assert_eq!((x.to_bits(), y.to_bits()), polar_libm(r, phi), "r {r:e}, phi {phi:e}");
+            fast += polar_fast(r, phi).is_some() as usize;
+        }
+        // The fast path is the rule, libm the rare exception (an impossible bound if the
+        // polynomials were off: every case would fail the margin test).
+        assert!(fast as f64 > 0.9999 * count as f64, "fast path taken {fast} of {count} times");
+        // Quadrant boundaries, tiny and huge radii, r = 0, φ at the ends of the range.
+        for k in 0..=64u32 {
+            for phi in [k as f64 * std::f64::consts::FRAC_PI_8, 2.0 * std::f64::consts::PI * k as f64 / 64.0, 2.0 * std::f64::consts::PI * (1.0 - k as f64 * 2f64.powi(-32))] {
+                for r in [0.0, 1e-40, 1e-30, 0.3, 1.0, 1e30] {
+                    let (x, y) = polar_f32(r, phi);
+                    assert_eq!((x.to_bits(), y.to_bits()), polar_libm(r, phi), "r {r:e}, phi {phi:e}");
+                }
+            }
+        }
     }
 
     #[test]
