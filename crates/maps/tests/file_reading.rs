@@ -446,3 +446,257 @@ fn rgbe_cut_at_and_around_a_buffer_boundary_gives_the_in_memory_error_naming_the
     assert_eq!(want, "bad.hdr: truncated or corrupt: scanline 10 of 1000: a bad literal count");
     assert_eq!(rgbe_stream(&bad, "bad.hdr", RgbeDecoding::Midpoint, buffer, true).unwrap_err(), want);
 }
+
+// ---------------------------------------------------------------------------------------------
+// OpenEXR fast path (issue 17, part 1): single-part scan-line NONE / ZIPS / ZIP files with RGB,
+// RGBA or Y channels in f16 or f32 are read by `exr_io`'s own chunk decoder; the reference is
+// the `exr` crate's reader (`exr_io::decode_exr_crate`), an independent implementation, and the
+// samples written. Anything the fast path declines must give what the `exr` crate gives.
+
+use exr::prelude::{
+    AnyChannel, AnyChannels, Blocks, Compression, Encoding, FlatSamples, Layer, LayerAttributes, LineOrder, Vec2, WritableImage,
+};
+use shlight_maps::io::exr_io;
+
+/// A sample of the test images: smooth (so that ZIP compresses it), or with `wild` every fifth
+/// value arbitrary bits (NaN payloads, infinities, negatives, subnormals included).
+fn exr_sample(x: usize, y: usize, c: usize, wild: bool, rng: &mut u32) -> u32 {
+    *rng = rng.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+    if wild && (x + 3 * y + c) % 5 == 0 {
+        *rng
+    } else {
+        (0.01 + (x * 7 + y * 3 + c * 11) as f32 / 64.0).to_bits()
+    }
+}
+
+/// One channel: name and whether it is f16.
+type ExrChannel = (&'static str, bool);
+
+/// An OpenEXR file written by the `exr` crate: scan lines, increasing line order, the data
+/// window at `origin`. Returns the bytes and, per pixel, the RGB values a reader must give
+/// (alpha dropped, Y in all three; f16 samples as `half` widens them).
+fn exr_test_file(w: usize, h: usize, origin: (i32, i32), channels: &[ExrChannel], compression: Compression, wild: bool) -> (Vec<u8>, Vec<f32>) {
+    let mut rng = 7u32;
+    let mut want = vec![0.0f32; 3 * w * h];
+    let mut list = exr::prelude::SmallVec::new();
+    for (c, &(name, half)) in channels.iter().enumerate() {
+        let bits: Vec<u32> = (0..w * h).map(|k| exr_sample(k % w, k / w, c, wild, &mut rng)).collect();
+        let (samples, values): (FlatSamples, Vec<f32>) = if half {
+            let hv: Vec<half::f16> = bits.iter().map(|&b| half::f16::from_bits((b >> 16) as u16 ^ (b as u16))).collect();
+            let hv: Vec<half::f16> = if wild { hv } else { bits.iter().map(|&b| half::f16::from_f32(f32::from_bits(b))).collect() };
+            let vals = hv.iter().map(|v| v.to_f32()).collect();
+            (FlatSamples::F16(hv), vals)
+        } else {
+            let fv: Vec<f32> = bits.iter().map(|&b| f32::from_bits(b)).collect();
+            (FlatSamples::F32(fv.clone()), fv)
+        };
+        let targets: &[usize] = match name {
+            "R" => &[0],
+            "G" => &[1],
+            "B" => &[2],
+            "Y" => &[0, 1, 2],
+            _ => &[],
+        };
+        for (k, v) in values.iter().enumerate() {
+            for &t in targets {
+                want[3 * k + t] = *v;
+            }
+        }
+        list.push(AnyChannel::new(name, samples));
+    }
+    let encoding = Encoding { compression, blocks: Blocks::ScanLines, line_order: LineOrder::Increasing };
+    let attributes = LayerAttributes::default().with_position(Vec2(origin.0, origin.1));
+    let layer = Layer::new((w, h), attributes, encoding, AnyChannels::sort(list));
+    let mut buf = std::io::Cursor::new(Vec::new());
+    exr::image::Image::from_layer(layer).write().to_buffered(&mut buf).unwrap();
+    (buf.into_inner(), want)
+}
+
+fn bits_of(r: &Result<(Image, bool), shlight_maps::MapError>) -> Result<(usize, usize, bool, Vec<u32>), String> {
+    match r {
+        Ok((im, valid)) => Ok((im.width(), im.height(), *valid, im.data().iter().map(|v| v.to_bits()).collect())),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// Two decodings the same (sizes, validity flag, every value's bits, or the error), saying
+/// where they first differ.
+fn assert_same_decoding(a: &Result<(usize, usize, bool, Vec<u32>), String>, b: &Result<(usize, usize, bool, Vec<u32>), String>, tag: &str) {
+    match (a, b) {
+        (Ok(x), Ok(y)) => {
+            assert_eq!((x.0, x.1, x.2), (y.0, y.1, y.2), "{tag}: sizes and validity");
+            if let Some(k) = (0..x.3.len()).find(|&k| x.3[k] != y.3[k]) {
+                panic!("{tag}: value {k} (pixel {}, channel {}) has bits {:#x}, not {:#x}", k / 3, k % 3, x.3[k], y.3[k]);
+            }
+        }
+        (Err(x), Err(y)) => assert_eq!(x, y, "{tag}"),
+        _ => panic!("{tag}: {:?} against {:?}", a.as_ref().map(|_| "an image"), b.as_ref().map(|_| "an image")),
+    }
+}
+
+#[test]
+fn exr_fast_path_equals_the_exr_crate_bit_for_bit() {
+    let d = temp_dir("exr-fast");
+    let rgb: &[ExrChannel] = &[("R", false), ("G", false), ("B", false)];
+    let layouts: [(&str, Vec<ExrChannel>); 4] = [
+        ("rgb", rgb.to_vec()),
+        ("rgba", vec![("R", false), ("G", false), ("B", false), ("A", false)]),
+        ("y", vec![("Y", false)]),
+        // Mixed sample types in one file.
+        ("mixed", vec![("R", true), ("G", false), ("B", true), ("A", false)]),
+    ];
+    let mut compressed_checked = 0;
+    for compression in [Compression::Uncompressed, Compression::ZIP1, Compression::ZIP16] {
+        for (name, chans) in &layouts {
+            for half in [false, true] {
+                for wild in [false, true] {
+                    let chans: Vec<ExrChannel> = chans.iter().map(|&(n, h)| (n, if *name == "mixed" { h } else { half })).collect();
+                    // 37 wide (odd), 45 high (not a multiple of 16: the last ZIP chunk has 13 lines).
+                    let origin = if wild { (-3, 7) } else { (0, 0) };
+                    let (b, want) = exr_test_file(37, 45, origin, &chans, compression, wild);
+                    let tag = format!("{compression:?} {name} half={half} wild={wild}");
+                    let raw_bytes: usize = 37 * 45 * chans.iter().map(|c| if c.1 { 2 } else { 4 }).sum::<usize>();
+                    if compression != Compression::Uncompressed && !wild && b.len() < raw_bytes * 3 / 4 {
+                        compressed_checked += 1; // the chunks were inflated, not stored raw
+                    }
+                    let p = Path::new("t.exr");
+                    let reference = exr_io::decode_exr_crate(&b, p);
+                    let fast = exr_io::decode_fast_path(&b).unwrap_or_else(|why| panic!("{tag}: the fast path declined: {why}"));
+                    assert_same_decoding(&bits_of(&Ok(fast.clone())), &bits_of(&reference), &tag);
+                    let written = Ok((37, 45, fast.1, want.iter().map(|v| v.to_bits()).collect()));
+                    assert_same_decoding(&bits_of(&Ok(fast.clone())), &written, &format!("{tag}: against the samples written"));
+                    assert_eq!(fast.1, all_valid(&want), "{tag}");
+                    assert_eq!(fast.1, !wild, "{tag}");
+                    // Through a file (the readers `read_image` uses) and from memory.
+                    let f = d.join("t.exr");
+                    std::fs::write(&f, &b).unwrap();
+                    let from_file = io::read_image_checked(&f).unwrap();
+                    assert_same_decoding(&bits_of(&Ok((from_file.image, from_file.all_valid))), &bits_of(&reference), &format!("{tag} (file)"));
+                    assert_same_decoding(&bits_of(&io::decode_image(&b, p).map(|im| (im, fast.1))), &bits_of(&reference), &format!("{tag} (memory)"));
+                }
+            }
+        }
+    }
+    assert!(compressed_checked >= 12, "only {compressed_checked} ZIP files compressed");
+}
+
+/// The offset table of a scan-line file written by the `exr` crate (`n` entries, right before
+/// the first chunk, increasing).
+fn exr_table(b: &[u8], n: usize) -> usize {
+    (0..b.len() - 8 * n)
+        .find(|&k| {
+            let v: Vec<u64> = (0..n).map(|i| u64::from_le_bytes(b[k + 8 * i..k + 8 * i + 8].try_into().unwrap())).collect();
+            v[0] as usize == k + 8 * n && v.windows(2).all(|p| p[0] < p[1]) && (v[n - 1] as usize) < b.len()
+        })
+        .expect("offset table")
+}
+
+/// The file taken apart: the bytes before the offset table, and each chunk's line and data.
+fn exr_split(b: &[u8], n: usize) -> (Vec<u8>, Vec<(i32, Vec<u8>)>) {
+    let t = exr_table(b, n);
+    let chunks = (0..n)
+        .map(|i| {
+            let o = u64::from_le_bytes(b[t + 8 * i..t + 8 * i + 8].try_into().unwrap()) as usize;
+            let y = i32::from_le_bytes(b[o..o + 4].try_into().unwrap());
+            let len = i32::from_le_bytes(b[o + 4..o + 8].try_into().unwrap()) as usize;
+            (y, b[o + 8..o + 8 + len].to_vec())
+        })
+        .collect();
+    (b[..t].to_vec(), chunks)
+}
+
+/// Put a file together: `order` says which chunk goes where in the file; the table points at
+/// chunk `i`'s place unless `table` overrides it; `size` overrides a chunk's size field.
+fn exr_join(head: &[u8], chunks: &[(i32, Vec<u8>)], order: &[usize], table: impl Fn(usize, &[u64]) -> u64, size: impl Fn(usize, usize) -> i64) -> Vec<u8> {
+    let n = chunks.len();
+    let mut at = vec![0u64; n];
+    let mut body = Vec::new();
+    let start = (head.len() + 8 * n) as u64;
+    for &i in order {
+        at[i] = start + body.len() as u64;
+        body.extend_from_slice(&chunks[i].0.to_le_bytes());
+        body.extend_from_slice(&(size(i, chunks[i].1.len()) as i32).to_le_bytes());
+        body.extend_from_slice(&chunks[i].1);
+    }
+    let mut out = head.to_vec();
+    for i in 0..n {
+        out.extend_from_slice(&table(i, &at).to_le_bytes());
+    }
+    out.extend_from_slice(&body);
+    out
+}
+
+#[test]
+fn exr_fast_path_declines_odd_files_and_the_exr_crate_decides() {
+    // ZIP (16 lines) 37×45: 3 chunks; uncompressed: 45.
+    let rgb: &[ExrChannel] = &[("R", false), ("G", false), ("B", false)];
+    let (zip, _) = exr_test_file(37, 45, (0, 0), rgb, Compression::ZIP16, false);
+    let (none, _) = exr_test_file(37, 45, (0, 0), rgb, Compression::Uncompressed, false);
+    let p = Path::new("odd.exr");
+    let original = bits_of(&exr_io::decode_exr_crate(&zip, p));
+    assert!(original.is_ok());
+    let (head, chunks) = exr_split(&zip, 3);
+    let same = |i: usize, at: &[u64]| at[i];
+    let keep = |_: usize, len: usize| len as i64;
+    // Put back together unchanged: the fast path takes it.
+    let rejoined = exr_io::decode_fast_path(&exr_join(&head, &chunks, &[0, 1, 2], same, keep)).expect("the fast path takes the file put back together");
+    assert_same_decoding(&bits_of(&Ok(rejoined)), &original, "put back together");
+    let raw_len = |i: usize| 37 * 12 * if i == 2 { 13 } else { 16 };
+    let mut deflate = libdeflater::Compressor::new(libdeflater::CompressionLvl::default());
+    let mut zlib = |data: &[u8]| {
+        let mut out = vec![0u8; deflate.zlib_compress_bound(data.len())];
+        let n = deflate.zlib_compress(data, &mut out).unwrap();
+        out.truncate(n);
+        out
+    };
+    let inflates_to = |n: usize, zlib: &mut dyn FnMut(&[u8]) -> Vec<u8>| {
+        let mut c = chunks.clone();
+        c[1].1 = zlib(&vec![3u8; n]);
+        c
+    };
+    let short = inflates_to(raw_len(1) - 2, &mut zlib);
+    let long = inflates_to(raw_len(1) + 16, &mut zlib);
+    let mut flipped = chunks.clone();
+    let mid = flipped[1].1.len() / 2;
+    flipped[1].1[mid] ^= 0x55;
+    let mut missing_line = chunks.clone();
+    missing_line[2] = chunks[1].clone(); // chunk 1 stored twice, lines 32..44 in no chunk
+    let cases: Vec<(&str, Vec<u8>, bool)> = vec![
+        // Chunks stored in reverse order (decreasing line order): the fast path reads them too.
+        ("reversed storage", exr_join(&head, &chunks, &[2, 1, 0], same, keep), true),
+        // The table's entries swapped: the chunks' lines disagree with their places in the table.
+        ("table swapped", exr_join(&head, &chunks, &[0, 1, 2], |i, at| at[[1, 0, 2][i]], keep), false),
+        ("table repeated", exr_join(&head, &chunks, &[0, 1, 2], |_, at| at[0], keep), false),
+        ("offset past the end", exr_join(&head, &chunks, &[0, 1, 2], |i, at| if i == 1 { 1 << 40 } else { at[i] }, keep), false),
+        ("offset into the table", exr_join(&head, &chunks, &[0, 1, 2], |i, at| if i == 1 { head.len() as u64 } else { at[i] }, keep), false),
+        ("size past the next chunk", exr_join(&head, &chunks, &[0, 1, 2], same, |i, len| if i == 0 { len as i64 + 100 } else { len as i64 }), false),
+        ("size negative", exr_join(&head, &chunks, &[0, 1, 2], same, |i, len| if i == 1 { -5 } else { len as i64 }), false),
+        ("inflates short", exr_join(&head, &short, &[0, 1, 2], same, keep), false),
+        ("inflates long", exr_join(&head, &long, &[0, 1, 2], same, keep), false),
+        ("deflate data corrupt", exr_join(&head, &flipped, &[0, 1, 2], same, keep), false),
+        ("lines missing", exr_join(&head, &missing_line, &[0, 1, 2], same, keep), false),
+        ("truncated in a chunk", zip[..zip.len() - 40].to_vec(), false),
+        ("uncompressed truncated", none[..none.len() - 7].to_vec(), false),
+    ];
+    for (what, b, fast_takes) in cases {
+        let fast = exr_io::decode_fast_path(&b);
+        assert_eq!(fast.is_ok(), fast_takes, "{what}: {:?}", fast.as_ref().err());
+        let reference = bits_of(&exr_io::decode_exr_crate(&b, p));
+        let got = bits_of(&io::decode_image(&b, p).map(|im| (im, true)));
+        // The reader gives what the exr crate gives: the same pixels, or the same error.
+        match (&got, &reference) {
+            (Ok(g), Ok(r)) => assert!(g.3 == r.3, "{what}: not the exr crate's pixels"),
+            (Err(g), Err(r)) => assert_eq!(g, r, "{what}"),
+            _ => panic!("{what}: {:?} against the exr crate's {:?}", got.as_ref().err(), reference.as_ref().err()),
+        }
+        if let Err(e) = &got {
+            assert!(e.starts_with("odd.exr: "), "{what}: {e}");
+        }
+        if what == "reversed storage" || what == "table swapped" {
+            assert!(got.as_ref().ok().map(|g| &g.3) == original.as_ref().ok().map(|o| &o.3), "{what}: not the original image");
+        }
+        if what.starts_with("table repeated") || what == "lines missing" {
+            assert!(got.as_ref().is_err_and(|e| e.contains("in no chunk")), "{what}: {:?}", got.as_ref().err());
+        }
+    }
+}
