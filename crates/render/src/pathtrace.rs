@@ -129,6 +129,27 @@ pub struct EnvSampler {
     col_cdf: Vec<f64>,
     /// Probability of each cell (h × w).
     cell_p: Vec<f64>,
+    /// Guide table of `row_cdf` ([`guide_table`], [`GUIDE_BUCKETS`] + 1 entries).
+    row_guide: Vec<u32>,
+    /// Per row, the guide table of its `col_cdf` ([`GUIDE_BUCKETS`] + 1 entries each).
+    col_guide: Vec<u32>,
+}
+
+/// Buckets of the guide tables that start each inversion of a tabulated CDF (a power of two, so
+/// that `u · GUIDE_BUCKETS` and `g / GUIDE_BUCKETS` are exact in floating point).
+const GUIDE_BUCKETS: usize = 64;
+
+/// The guide table of a non-decreasing `cdf` (Chen and Asau's cutpoints): entry `g` is the
+/// number of values `≤ g / GUIDE_BUCKETS`, with entry 0 set to 0 and the last to `cdf.len()`
+/// (bounds that hold for any `u`). For `u` in bucket `g = ⌊u · GUIDE_BUCKETS⌋` the number of
+/// values `≤ u` lies between entries `g` and `g + 1`, so the search for it only reads that
+/// stretch of `cdf` (on average `cdf.len() / GUIDE_BUCKETS` values) and finds the very index a
+/// search of the whole `cdf` finds.
+fn guide_table(cdf: &[f64]) -> Vec<u32> {
+    let mut g: Vec<u32> = (0..=GUIDE_BUCKETS).map(|b| cdf.partition_point(|&c| c <= b as f64 / GUIDE_BUCKETS as f64) as u32).collect();
+    g[0] = 0;
+    g[GUIDE_BUCKETS] = cdf.len() as u32;
+    g
 }
 
 const SUB: usize = 4;
@@ -160,17 +181,31 @@ impl EnvSampler {
         let (w, h) = (2 * n.max(1), n.max(1));
         let cos_edge: Vec<f64> = (0..=h).map(|i| (std::f64::consts::PI * i as f64 / h as f64).cos()).collect();
         let dphi = 2.0 * std::f64::consts::PI / w as f64;
+        // The looks are a separable grid: polar angle p by row and sub-row, azimuth a by column
+        // and sub-column, so their sines and cosines are computed once per sub-row and once per
+        // sub-column (the same expressions as per look, so the same values).
+        let azimuth_sin_cos: Vec<(f64, f64)> = (0..w * sub)
+            .map(|js| {
+                let (j, sj) = (js / sub, js % sub);
+                let a = std::f64::consts::PI * (2.0 * (j as f64 + (sj as f64 + 0.5) / sub as f64) / w as f64 - 1.0);
+                (a.sin(), a.cos())
+            })
+            .collect();
         let rows: Vec<Vec<f64>> = (0..h)
             .into_par_iter()
             .map(|i| {
                 let omega = dphi * (cos_edge[i] - cos_edge[i + 1]);
+                let polar_sin_cos: Vec<(f64, f64)> = (0..sub)
+                    .map(|si| {
+                        let p = std::f64::consts::PI * (i as f64 + (si as f64 + 0.5) / sub as f64) / h as f64;
+                        (p.sin(), p.cos())
+                    })
+                    .collect();
                 let mut dirs = Vec::with_capacity(w * sub * sub);
                 for j in 0..w {
-                    for si in 0..sub {
-                        for sj in 0..sub {
-                            let p = std::f64::consts::PI * (i as f64 + (si as f64 + 0.5) / sub as f64) / h as f64;
-                            let a = std::f64::consts::PI * (2.0 * (j as f64 + (sj as f64 + 0.5) / sub as f64) / w as f64 - 1.0);
-                            dirs.push([(p.sin() * a.sin()) as f32, p.cos() as f32, (-p.sin() * a.cos()) as f32]);
+                    for &(sp, cp) in &polar_sin_cos {
+                        for &(sa, ca) in &azimuth_sin_cos[j * sub..(j + 1) * sub] {
+                            dirs.push([(sp * sa) as f32, cp as f32, (-sp * ca) as f32]);
                         }
                     }
                 }
@@ -213,13 +248,26 @@ impl EnvSampler {
         let last = row_cdf[h];
         row_cdf.iter_mut().for_each(|x| *x /= last);
         row_cdf[h] = 1.0;
-        EnvSampler { w, h, cos_edge, row_cdf, col_cdf, cell_p }
+        let row_guide = guide_table(&row_cdf);
+        let col_guide = col_cdf.chunks_exact(w + 1).flat_map(guide_table).collect();
+        EnvSampler { w, h, cos_edge, row_cdf, col_cdf, cell_p, row_guide, col_guide }
     }
 
     /// Index `k` with `cdf[k] ≤ u < cdf[k+1]` and the position of `u` inside that interval.
-    fn invert(cdf: &[f64], u: f64) -> (usize, f64) {
+    /// `guide` is `cdf`'s [`guide_table`]: the search reads only the stretch of `cdf` that
+    /// `u`'s bucket spans.
+    fn invert(cdf: &[f64], guide: &[u32], u: f64) -> (usize, f64) {
+        let g = guide_bucket(u);
+        Self::invert_in(cdf, guide[g] as usize, guide[g + 1] as usize, u)
+    }
+
+    /// [`EnvSampler::invert`] given that the number of values `≤ u` lies in `lo ..= hi` (a
+    /// guide table's bounds): only `cdf[lo..hi]` is searched.
+    #[inline]
+    fn invert_in(cdf: &[f64], lo: usize, hi: usize, u: f64) -> (usize, f64) {
         let n = cdf.len() - 1;
-        let k = cdf.partition_point(|&c| c <= u).saturating_sub(1).min(n - 1);
+        let above = lo + cdf[lo..hi].partition_point(|&c| c <= u);
+        let k = above.saturating_sub(1).min(n - 1);
         let (a, b) = (cdf[k], cdf[k + 1]);
         let t = if b > a { ((u - a) / (b - a)).clamp(0.0, 1.0) } else { 0.5 };
         (k, t)
@@ -231,8 +279,21 @@ impl EnvSampler {
 
     /// A direction for the uniform numbers `(u1, u2)` and its density (per steradian).
     pub fn sample(&self, u1: f64, u2: f64) -> ([f32; 3], f64) {
-        let (i, t) = Self::invert(&self.row_cdf, u1);
-        let (j, s) = Self::invert(&self.col_cdf[i * (self.w + 1)..(i + 1) * (self.w + 1)], u2);
+        let (i, t) = Self::invert(&self.row_cdf, &self.row_guide, u1);
+        let gs = GUIDE_BUCKETS + 1;
+        let (j, s) = Self::invert(self.col_cdf_row(i), &self.col_guide[i * gs..(i + 1) * gs], u2);
+        self.cell_direction(i, t, j, s)
+    }
+
+    /// Row `i`'s cumulative column probabilities (`w + 1`).
+    fn col_cdf_row(&self, i: usize) -> &[f64] {
+        &self.col_cdf[i * (self.w + 1)..(i + 1) * (self.w + 1)]
+    }
+
+    /// The direction at fraction `t` of cell row `i` in `cos p` and `s` of column `j` in
+    /// azimuth (uniform in solid angle within the cell), and the cell's density.
+    #[inline]
+    fn cell_direction(&self, i: usize, t: f64, j: usize, s: f64) -> ([f32; 3], f64) {
         let cp = self.cos_edge[i] + t * (self.cos_edge[i + 1] - self.cos_edge[i]);
         let sp = (1.0 - cp * cp).max(0.0).sqrt();
         let a = std::f64::consts::PI * (2.0 * (j as f64 + s) / self.w as f64 - 1.0);
@@ -240,14 +301,60 @@ impl EnvSampler {
         (d, self.cell_p[i * self.w + j] / self.cell_solid_angle(i))
     }
 
-    /// The density of direction `d` (unit).
-    pub fn pdf(&self, d: [f32; 3]) -> f64 {
+    /// [`EnvSampler::sample`] of every pair of `us`, into `out` (cleared first): the same values,
+    /// computed stage by stage over the whole batch (rows, then the columns' guide entries, then
+    /// the column searches, then directions and densities), so that the reads of many samples'
+    /// table entries are in flight at once instead of one sample's chain of dependent reads at a
+    /// time (a map's tables are 8 MB, far more than a core's L2 cache).
+    pub fn sample_batch(&self, us: &[(f64, f64)], out: &mut Vec<([f32; 3], f64)>) {
+        out.clear();
+        let gs = GUIDE_BUCKETS + 1;
+        let rows: Vec<(usize, f64)> = us.iter().map(|&(u1, _)| Self::invert(&self.row_cdf, &self.row_guide, u1)).collect();
+        // The stretch of row i's column CDF that u2's guide bucket spans (as in `invert`).
+        let stretches: Vec<(u32, u32)> = us
+            .iter()
+            .zip(&rows)
+            .map(|(&(_, u2), &(i, _))| {
+                let g = guide_bucket(u2);
+                (self.col_guide[i * gs + g], self.col_guide[i * gs + g + 1])
+            })
+            .collect();
+        let cols = us.iter().zip(&rows).zip(&stretches).map(|((&(_, u2), &(i, _)), &(lo, hi))| {
+            Self::invert_in(self.col_cdf_row(i), lo as usize, hi as usize, u2)
+        });
+        let cols: Vec<(usize, f64)> = cols.collect();
+        out.extend(rows.iter().zip(&cols).map(|(&(i, t), &(j, s))| self.cell_direction(i, t, j, s)));
+    }
+
+    /// The cell of direction `d` (unit): its row and its index in `cell_p`.
+    #[inline]
+    fn cell_of(&self, d: [f32; 3]) -> (usize, usize) {
         let y = (d[1] as f64).clamp(-1.0, 1.0);
         let i = ((y.acos() / std::f64::consts::PI * self.h as f64) as usize).min(self.h - 1);
         let a = (d[0] as f64).atan2(-(d[2] as f64));
         let j = (((a / std::f64::consts::PI + 1.0) * 0.5 * self.w as f64) as usize).min(self.w - 1);
-        self.cell_p[i * self.w + j] / self.cell_solid_angle(i)
+        (i, i * self.w + j)
     }
+
+    /// The density of direction `d` (unit).
+    pub fn pdf(&self, d: [f32; 3]) -> f64 {
+        let (i, c) = self.cell_of(d);
+        self.cell_p[c] / self.cell_solid_angle(i)
+    }
+
+    /// [`EnvSampler::pdf`] of every direction of `dirs`, into `out` (cleared first): the same
+    /// values, the cells found for the whole batch before their densities are read.
+    pub fn pdf_batch(&self, dirs: &[[f32; 3]], out: &mut Vec<f64>) {
+        out.clear();
+        let cells: Vec<(usize, usize)> = dirs.iter().map(|&d| self.cell_of(d)).collect();
+        out.extend(cells.iter().map(|&(i, c)| self.cell_p[c] / self.cell_solid_angle(i)));
+    }
+}
+
+/// The guide bucket of `u` ∈ [0, 1): `⌊u · GUIDE_BUCKETS⌋` (exact: a power of two), clamped.
+#[inline]
+fn guide_bucket(u: f64) -> usize {
+    ((u * GUIDE_BUCKETS as f64) as usize).min(GUIDE_BUCKETS - 1)
 }
 
 /// Rows of the environment tabulation [`path_trace`] builds for [`Sampling::Mis`] under SH light,
@@ -487,6 +594,9 @@ fn trace(
             // Glossy primary vertex: each continuation's mixture density, each light sample's
             // RGB factor ρ̂/p_l · w_l.
             let (mut gpc, mut lrgb): (Vec<f64>, Vec<[f64; 3]>) = (Vec::new(), Vec::new());
+            // MIS: the light sample of every path at the current depth, and the environment
+            // density of every escaped continuation, each in one batch.
+            let (mut light_uniforms, mut light_samples, mut esc_pl): (Vec<(f64, f64)>, Vec<([f32; 3], f64)>, Vec<f64>) = (Vec::new(), Vec::new(), Vec::new());
             let mut nrays = 0u64;
             for depth in 0..=o.bounces {
                 if paths.is_empty() {
@@ -503,6 +613,11 @@ fn trace(
                 let unseen = depth == 0 && visibility == Visibility::Off;
                 gpc.clear();
                 lrgb.clear();
+                if let Some(es) = &sampler {
+                    light_uniforms.clear();
+                    light_uniforms.extend(paths.iter().map(|ps| ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Light)));
+                    es.sample_batch(&light_uniforms, &mut light_samples);
+                }
                 for (pi, ps) in paths.iter_mut().enumerate() {
                     if let Some(mat) = glossy_here {
                         let k = chunk[ps.slot as usize];
@@ -531,9 +646,8 @@ fn trace(
                         gpc.push(pc);
                         dirs.push(d);
                         rays.push(spawn_ray(ps.p, ps.ng, d, eps, f32::INFINITY));
-                        if let Some(es) = &sampler {
-                            let (v1, v2) = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Light);
-                            let (dl, pl) = es.sample(v1, v2);
+                        if sampler.is_some() {
+                            let (dl, pl) = light_samples[pi];
                             let w = dl.map(|x| x as f64);
                             let kk = mat.kernel(alb, n, v, w);
                             if pl > 0.0 && kk.iter().any(|&x| x != 0.0) {
@@ -552,9 +666,8 @@ fn trace(
                     let d = cosine_dir(ps.n, u1, u2);
                     dirs.push(d);
                     rays.push(spawn_ray(ps.p, ps.ng, d, eps, f32::INFINITY));
-                    if let Some(es) = &sampler {
-                        let (v1, v2) = ps.uniforms(&pairs, pairs_per_pixel, depth, PairUse::Light);
-                        let (dl, pl) = es.sample(v1, v2);
+                    if sampler.is_some() {
+                        let (dl, pl) = light_samples[pi];
                         let c = dot(ps.n, dl) as f64;
                         if c > 0.0 && pl > 0.0 {
                             let pc = c * inv_pi;
@@ -625,17 +738,20 @@ fn trace(
                     }
                 }
                 env.radiance_batch(&esc_dirs, &mut ybuf, &mut rad);
-                for (&k, l) in esc.iter().zip(&rad) {
+                if let Some(es) = &sampler {
+                    es.pdf_batch(&esc_dirs, &mut esc_pl);
+                }
+                for (e, (&k, l)) in esc.iter().zip(&rad).enumerate() {
                     let ps = &paths[k];
                     let wb = match &sampler {
-                        Some(es) if glossy_here.is_some() => {
+                        Some(_) if glossy_here.is_some() => {
                             let pc = gpc[k];
-                            let pl = es.pdf(dirs[k]);
+                            let pl = esc_pl[e];
                             if pc > 0.0 { pc * pc / (pc * pc + pl * pl) } else { 0.0 }
                         }
-                        Some(es) => {
+                        Some(_) => {
                             let pc = (dot(ps.n, dirs[k]) as f64).max(0.0) * inv_pi;
-                            let pl = es.pdf(dirs[k]);
+                            let pl = esc_pl[e];
                             if pc > 0.0 { pc * pc / (pc * pc + pl * pl) } else { 0.0 }
                         }
                         None => 1.0,
@@ -866,6 +982,59 @@ mod tests {
         let dc = dist(&run(&spot, Sampling::Cosine, 64, 3), &run(&spot, Sampling::Cosine, 64, 4));
         let dm = dist(&run(&spot, Sampling::Mis, 64, 3), &run(&spot, Sampling::Mis, 64, 4));
         assert!(dm < 0.25 * dc, "MIS {dm} vs cosine {dc}");
+    }
+
+    #[test]
+    fn guided_inversion_and_batches_match_a_whole_search() {
+        // A map that is black but for a patch and one texel, tabulated with no uniform part: most
+        // cells have probability 0 (long flat stretches of the CDFs, ties at every value), the
+        // patch's are steep. And the tracer's own tabulation of the spot light.
+        let mut img = Image::new(64, 32).unwrap();
+        for y in 0..32 {
+            for x in 0..64 {
+                let lit = ((4..8).contains(&y) && (20..26).contains(&x)) || (y, x) == (25, 50);
+                img.set(x, y, [if lit { 40.0 } else { 0.0 }; 3]);
+            }
+        }
+        let dark = Environment::Map { map: shlight_maps::EnvMap::new(shlight_maps::Layout::LatLong, img).unwrap(), rotation: None };
+        let next_up = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let next_down = |x: f64| if x > 0.0 { f64::from_bits(x.to_bits() - 1) } else { x };
+        for es in [EnvSampler::with_looks(&dark, 48, 2, 0.0), EnvSampler::for_environment(&spot_light())] {
+            // Uniform numbers: random, and every guide bucket's edges with their neighbours.
+            let mut rng = Rng::new(7);
+            let mut u: Vec<f64> = (0..3000).map(|_| rng.next_f64()).collect();
+            for g in 0..=GUIDE_BUCKETS {
+                let e = g as f64 / GUIDE_BUCKETS as f64;
+                u.extend([next_down(e), e, next_up(e)].into_iter().filter(|&x| (0.0..1.0).contains(&x)));
+            }
+            u.push(next_down(1.0));
+            // Every CDF (the rows', each row's columns'): the guided search finds the index of a
+            // linear count of the values ≤ u.
+            let gs = GUIDE_BUCKETS + 1;
+            let mut cdfs = vec![(es.row_cdf.clone(), es.row_guide.clone())];
+            cdfs.extend((0..es.h).map(|i| (es.col_cdf_row(i).to_vec(), es.col_guide[i * gs..(i + 1) * gs].to_vec())));
+            for (cdf, guide) in &cdfs {
+                for &x in &u {
+                    let n = cdf.len() - 1;
+                    let k = cdf.iter().filter(|&&c| c <= x).count().saturating_sub(1).min(n - 1);
+                    let (kk, t) = EnvSampler::invert(cdf, guide, x);
+                    assert_eq!(kk, k, "u = {x}");
+                    assert!((0.0..=1.0).contains(&t));
+                }
+            }
+            // The batches are the one-by-one values, bit for bit.
+            let pairs: Vec<(f64, f64)> = u.iter().zip(u.iter().rev()).map(|(&a, &b)| (a, b)).collect();
+            let mut batch = Vec::new();
+            es.sample_batch(&pairs, &mut batch);
+            let single: Vec<([f32; 3], f64)> = pairs.iter().map(|&(a, b)| es.sample(a, b)).collect();
+            assert_eq!(batch, single);
+            let dirs: Vec<[f32; 3]> = single.iter().map(|s| s.0).chain((0..500).map(|_| cosine_dir([0.0, 0.0, 1.0], rng.next_f64(), rng.next_f64()).map(|c| -c))).collect();
+            let mut pdfs = Vec::new();
+            es.pdf_batch(&dirs, &mut pdfs);
+            assert_eq!(pdfs, dirs.iter().map(|&d| es.pdf(d)).collect::<Vec<_>>());
+            // The cell found has cdf[k] ≤ u < cdf[k + 1]: never one of probability 0.
+            assert!(single.iter().all(|&(_, p)| p > 0.0));
+        }
     }
 
     /// A lat-long map of radiance 0.05 with a patch of radiance 40 (about 0.13 sr) up high.
