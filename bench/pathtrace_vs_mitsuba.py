@@ -19,7 +19,15 @@ path-tracing time only (shlight: the `path traced ... in T s` line, which exclud
 mesh and probe, the BVH build and the primary rays; Mitsuba: the `mi.render` call, the scene
 loaded and -- for the llvm variant -- its kernels compiled by a warm-up render beforehand).
 Efficiency = 1 / (variance x time); the table gives it relative to Mitsuba scalar_rgb ldsampler.
-Threads: 2 on both sides (RAYON_NUM_THREADS=2, drjit.set_thread_count(2)).
+Threads: 2 on both sides (RAYON_NUM_THREADS=2, drjit.set_thread_count(2)). shlight's time includes
+building its environment sampling tables; Mitsuba builds its envmap's at scene load, untimed.
+
+Runs are interleaved: seed k renders once with every renderer, the order rotated by one from seed
+to seed, so that a change of the (shared) machine's load falls on all renderers alike; the load
+average is printed after each seed. Uncertainty: a bootstrap over seeds (each renderer's K runs
+resampled with replacement, independently) gives the 16th-84th percentile band of the variance
+ratio and of the efficiency ratio; "time vs Mitsuba" is the median of the per-seed time ratios
+(runs of one seed ran next to each other).
 
 A scene check comes first: the mean of the K-run average over the interior pixels of each
 renderer, which must agree to within a few percent (a wrong environment orientation changes it by
@@ -28,13 +36,15 @@ its lat-long convention onto shlight's, printed so the orientation can be seen t
 
 Usage (from anywhere; builds nothing -- give the binaries):
   .venv/bin/python bench/pathtrace_vs_mitsuba.py --shlight target/release/shlight \
-      [--before OLD_BINARY] [--spp 1024] [--runs 6] [--variants scalar_rgb,llvm_ad_rgb]
+      [--before [LABEL=]OLD_BINARY ...] [--spp 1024] [--runs 8] [--variants scalar_rgb,llvm_ad_rgb] \
+      [--json runs.json]
 
-`--before` adds the rows of another shlight binary (e.g. one built from the commit before the
-Sobol sampler, `git worktree add /tmp/before COMMIT && cargo build --release -p shlight
+`--before` (repeatable) adds the rows of another shlight binary (e.g. one built from the commit
+before the Sobol sampler, `git worktree add /tmp/before COMMIT && cargo build --release -p shlight
 --manifest-path /tmp/before/Cargo.toml`) to the same run.
 """
 import argparse
+import json
 import os
 import re
 import subprocess
@@ -150,15 +160,63 @@ def interior(covered):
     return m
 
 
+def parse_binaries(shlight, before):
+    """The shlight binaries to measure: (label, path); `--before` takes PATH or LABEL=PATH."""
+    out = [("shlight (this build)", shlight)]
+    for i, b in enumerate(before or []):
+        label, path = b.split("=", 1) if "=" in b else (f"shlight --before{'' if i == 0 else f' {i + 1}'}", b)
+        out.append((label, path))
+    return out
+
+
+def bootstrap(rows, mask, base_label, n_boot, seed=12345):
+    """Per renderer, bootstrap replicates of (variance per pixel, median time) over its K seeds
+    (seeds resampled with replacement, each renderer independently: their runs are independent),
+    and of the efficiency relative to `base_label` replicate by replicate. The ddof=1 variance of
+    a resample is biased low by (K-1)/K on average, the same factor for every renderer at equal K,
+    so the ratios are not."""
+    rng = np.random.default_rng(seed)
+    reps = {}
+    for label, imgs, secs, _ in rows:
+        x = np.stack([img[mask] for img in imgs]).reshape(len(imgs), -1)  # K x (pixels x channels)
+        t = np.asarray(secs)
+        k = len(imgs)
+        v_b, t_b = np.empty(n_boot), np.empty(n_boot)
+        for b in range(n_boot):
+            idx = rng.integers(0, k, k)
+            while len(set(idx.tolist())) < 2:  # one seed K times has no variance: draw again
+                idx = rng.integers(0, k, k)
+            v_b[b] = np.var(x[idx], axis=0, ddof=1).mean()
+            t_b[b] = np.median(t[idx])
+        reps[label] = (v_b, t_b)
+    vb, tb = reps[base_label]
+    return {label: (v / vb, vb * tb / (v * t)) for label, (v, t) in reps.items()}
+
+
+def interval(x):
+    """Median and the 16th / 84th percentiles (a one-sigma band for a normal estimate)."""
+    lo, med, hi = np.percentile(x, [16, 50, 84])
+    return f"{med:.2f}x [{lo:.2f}, {hi:.2f}]"
+
+
+def band(x):
+    """The 16th / 84th percentiles alone."""
+    lo, hi = np.percentile(x, [16, 84])
+    return f"[{lo:.2f}, {hi:.2f}]"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--shlight", default=os.path.join(ROOT, "target/release/shlight"))
-    ap.add_argument("--before", help="another shlight binary to measure in the same run")
+    ap.add_argument("--before", action="append", metavar="[LABEL=]BINARY",
+                    help="another shlight binary to measure in the same run (may be repeated)")
     ap.add_argument("--spp", type=int, default=1024)
-    ap.add_argument("--runs", type=int, default=6, help="independent renders per renderer (K)")
+    ap.add_argument("--runs", type=int, default=8, help="independent renders per renderer (K), seeds 1..K")
     ap.add_argument("--size", default="160x120")
-    ap.add_argument("--variants", default="scalar_rgb,llvm_ad_rgb")
+    ap.add_argument("--variants", default="scalar_rgb", help="Mitsuba variants, comma-separated (e.g. scalar_rgb,llvm_ad_rgb)")
     ap.add_argument("--check-spp", type=int, default=64, help="spp of the scene check's renders")
+    ap.add_argument("--bootstrap", type=int, default=2000, help="bootstrap replicates over seeds for the intervals")
+    ap.add_argument("--json", help="write every run's time and the summary to this file")
     a = ap.parse_args()
     width, height = map(int, a.size.split("x"))
     import drjit as dr
@@ -171,13 +229,13 @@ def main():
         cam = camera(width, height)
         out = os.path.join(tmp, "out.pfm")
         print(f"host: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; mitsuba {mi.__version__}, "
-              f"{width}x{height}, {a.spp} spp, K = {a.runs} runs each, camera eye {np.round(cam[0], 4).tolist()}")
+              f"{width}x{height}, {a.spp} spp, K = {a.runs} runs each, camera eye {np.round(cam[0], 4).tolist()}",
+              flush=True)
 
-        rows = []  # (label, images, seconds)
-        binaries = [("shlight (this build)", a.shlight)] + ([("shlight --before", a.before)] if a.before else [])
-        for label, b in binaries:
-            res = [shlight_run(b, latlong, cam, width, height, a.spp, 1 + k, out) for k in range(a.runs)]
-            rows.append((label, [r[0] for r in res], [r[1] for r in res], None))
+        # Renderers: name -> (run(seed) -> (image, seconds, alpha or None)).
+        renderers = []
+        for label, b in parse_binaries(a.shlight, a.before):
+            renderers.append((label, lambda seed, b=b: (*shlight_run(b, latlong, cam, width, height, a.spp, seed, out), None)))
         for variant in [v for v in a.variants.split(",") if v]:
             try:
                 mi.set_variant(variant)
@@ -187,8 +245,33 @@ def main():
             dr.set_thread_count(2)
             for sampler in ["ldsampler", "independent"]:
                 scene = mitsuba_scene(mi, latlong, cam, width, height, a.spp, sampler, True)
-                imgs, secs = mitsuba_runs(mi, dr, scene, a.spp, a.runs, 1, variant.startswith("llvm"))
-                rows.append((f"Mitsuba {variant} {sampler}", [i[..., :3] for i in imgs], secs, [i[..., 3] for i in imgs]))
+                if variant.startswith("llvm"):  # compile the llvm kernels outside the timed renders
+                    np.array(mi.render(scene, spp=a.spp, seed=10_000))
+
+                def run(seed, scene=scene, variant=variant):
+                    mi.set_variant(variant)
+                    dr.set_thread_count(2)
+                    imgs, secs = mitsuba_runs(mi, dr, scene, a.spp, 1, seed, False)
+                    return imgs[0][..., :3], secs[0], imgs[0][..., 3]
+
+                renderers.append((f"Mitsuba {variant} {sampler}", run))
+
+        # Interleaved: seed k runs every renderer once, the order rotated by one each seed, so that
+        # a change of the machine's load falls on all of them alike.
+        results = {label: ([], [], []) for label, _ in renderers}
+        loads = [os.getloadavg()[0]]
+        t_start = time.time()
+        for k in range(a.runs):
+            for j in range(len(renderers)):
+                label, run = renderers[(j + k) % len(renderers)]
+                img, sec, alpha = run(1 + k)
+                results[label][0].append(img)
+                results[label][1].append(sec)
+                results[label][2].append(alpha)
+            loads.append(os.getloadavg()[0])
+            print(f"  seed {1 + k}/{a.runs} done, {time.time() - t_start:.0f} s, load {loads[-1]:.2f}: "
+                  + ", ".join(f"{l.split(' (')[0]} {results[l][1][-1]:.2f} s" for l, _ in renderers), flush=True)
+        rows = [(label, imgs, secs, None if alphas[0] is None else alphas) for label, (imgs, secs, alphas) in results.items()]
 
         # The mask: covered in every shlight image (non-zero) and fully covered (alpha 1) in Mitsuba's.
         covered = np.ones((height, width), dtype=bool)
@@ -212,23 +295,36 @@ def main():
               f"({100 * (turned_mean / means[ref_label] - 1):+.2f}%; the wrong orientation)")
 
         # Noise and efficiency.
-        base = None
+        base_label = "Mitsuba scalar_rgb ldsampler" if "Mitsuba scalar_rgb ldsampler" in results else rows[-1][0]
+        base_secs = np.asarray(results[base_label][1])
+        boot = bootstrap(rows, mask, base_label, a.bootstrap)
         table = []
         for label, imgs, secs, _ in rows:
-            stack = np.stack(imgs)
-            var = np.var(stack, axis=0, ddof=1)[mask].mean()  # per pixel and channel, one image
+            var = np.var(np.stack(imgs), axis=0, ddof=1)[mask].mean()  # per pixel and channel, one image
             t = float(np.median(secs))
-            eff = 1.0 / (var * t)
-            table.append((label, t, var, eff))
-            if label == "Mitsuba scalar_rgb ldsampler":
-                base = (t, var, eff)
-        if base is None:
-            base = table[-1][1:]
-        print(f"\n| renderer | time per {a.spp}-spp image s (median of {a.runs}) | variance per pixel | "
-              f"time vs Mitsuba | variance vs Mitsuba | efficiency 1/(var x time) vs Mitsuba scalar_rgb ldsampler |")
+            # Interleaved runs of the same seed ran next to each other: the median of their time
+            # ratios is less exposed to the load than the ratio of medians.
+            paired = float(np.median(np.asarray(secs) / base_secs))
+            table.append((label, t, var, paired, secs))
+        base = next(r for r in table if r[0] == base_label)
+        summary = []
+        print(f"\nload average: {loads[0]:.2f} at the start, {np.mean(loads):.2f} mean over the seeds, "
+              f"{loads[-1]:.2f} at the end; {time.time() - t_start:.0f} s of interleaved runs")
+        print(f"\n| renderer | time per {a.spp}-spp image s (median of {a.runs}) | time vs Mitsuba (median of per-seed ratios) | "
+              f"variance per pixel | variance vs Mitsuba [68% bootstrap] | efficiency 1/(var x time) vs {base_label} [68% bootstrap] |")
         print("|---|---|---|---|---|---|")
-        for label, t, var, eff in table:
-            print(f"| {label} | {t:.2f} | {var:.3e} | {t / base[0]:.2f}x | {var / base[1]:.2f}x | **{eff / base[2]:.2f}x** |")
+        for label, t, var, paired, secs in table:
+            vr, er = boot[label]
+            eff = (base[2] * base[1]) / (var * t)
+            print(f"| {label} | {t:.2f} | {paired:.2f}x | {var:.3e} | {interval(vr)} | **{eff:.2f}x** {band(er)} |")
+            summary.append({"renderer": label, "seconds": list(map(float, secs)), "median_seconds": t, "time_ratio_paired": paired,
+                            "variance_per_pixel": float(var), "efficiency_vs_base": float(eff),
+                            "efficiency_p16_p50_p84": list(map(float, np.percentile(er, [16, 50, 84]))),
+                            "variance_ratio_p16_p50_p84": list(map(float, np.percentile(vr, [16, 50, 84])))})
+        if a.json:
+            with open(a.json, "w") as f:
+                json.dump({"spp": a.spp, "runs": a.runs, "size": a.size, "base": base_label, "pixels": npx,
+                           "loads": loads, "means": {k: float(v) for k, v in means.items()}, "rows": summary}, f, indent=1)
 
 
 if __name__ == "__main__":
