@@ -73,11 +73,35 @@ fn cosine_dir(u1: f64, u2: f64, n: [f32; 3], t: [f32; 3], bt: [f32; 3]) -> [f32;
 /// millions of angles.
 #[inline]
 pub fn polar_f32(r: f64, phi: f64) -> (f32, f32) {
-    match polar_fast(r, phi) {
-        Some(xy) => xy,
-        None => ((r * phi.cos()) as f32, (r * phi.sin()) as f32),
+    let (x, y, fast) = polar_fast(r, phi);
+    if fast {
+        (x as f32, y as f32)
+    } else {
+        ((r * phi.cos()) as f32, (r * phi.sin()) as f32)
     }
 }
+
+/// [`polar_f32`] of a block of (r, φ) pairs: the polynomial pass first over the whole block
+/// (no calls, no data-dependent branches, so that the iterations overlap), then libm for the
+/// rare pairs it cannot settle.
+#[inline]
+fn polar_f32_block(r: &[f64], phi: &[f64], x: &mut [f32], y: &mut [f32]) {
+    let mut fast = [false; POLAR_BLOCK];
+    for i in 0..r.len().min(POLAR_BLOCK) {
+        let (px, py, f) = polar_fast(r[i], phi[i]);
+        x[i] = px as f32;
+        y[i] = py as f32;
+        fast[i] = f;
+    }
+    for i in 0..r.len().min(POLAR_BLOCK) {
+        if !fast[i] {
+            (x[i], y[i]) = ((r[i] * phi[i].cos()) as f32, (r[i] * phi[i].sin()) as f32);
+        }
+    }
+}
+
+/// Points per block of the batched direction maps.
+const POLAR_BLOCK: usize = 64;
 
 /// f64 ulps from an f32 rounding midpoint below which [`polar_f32`] falls back to libm: far
 /// above the two approximations' disagreement (a few ulps).
@@ -87,27 +111,26 @@ const F32_TIE_MARGIN: u64 = 1024;
 /// ulps of it: a normal f32 magnitude (2^-120 … 2^120) whose low 29 mantissa bits (the ones f32
 /// drops) are that far from the midpoint pattern 2^28. Moving across a power of two changes the
 /// low bits but not the rounding, whose only thresholds are the midpoints.
-#[inline]
+#[inline(always)]
 fn rounds_stably_to_f32(p: f64) -> bool {
     let a = p.abs();
     let low = p.to_bits() & ((1 << 29) - 1);
-    (a >= 7.52316384526264e-37 /* 2^-120 */ && a <= 1.329227995784916e36 /* 2^120 */) && low.abs_diff(1 << 28) > F32_TIE_MARGIN
+    (a >= 7.52316384526264e-37 /* 2^-120 */) & (a <= 1.329227995784916e36 /* 2^120 */) & (low.abs_diff(1 << 28) > F32_TIE_MARGIN)
 }
 
-/// `(r cos φ, r sin φ)` rounded to f32 for `φ ∈ [0, 8)`, or None where [`polar_f32`] must ask
-/// libm. Reduction to `|τ| ≤ π/4` by the quadrant q: `τ = (φ − q·P1) − q·P1t` (fdlibm's
-/// 33-bit `P1` and its tail `P1t`: `q·P1` is exact and so, by Sterbenz's lemma, is the
-/// subtraction, leaving an absolute error ~1e-26), then fdlibm's `__kernel_sin`/`__kernel_cos`
+/// `(r cos φ, r sin φ)` in f64 and whether both round to f32 as libm's would (false: ask libm),
+/// for `φ ∈ [0, 8)`. Reduction to `|τ| ≤ π/4` by the quadrant q: `τ = (φ − q·P1) − q·P1t`
+/// (fdlibm's 33-bit `P1` and its tail `P1t`: `q·P1` is exact and so, by Sterbenz's lemma, is
+/// the subtraction, leaving an absolute error ~1e-26), then fdlibm's `__kernel_sin`/`__kernel_cos`
 /// polynomials (< 1 ulp on `|τ| ≤ π/4`). Results below 2^-20 in magnitude (φ near a multiple of
-/// π/2, where the reduction's absolute error would matter) go to libm.
-#[inline]
-fn polar_fast(r: f64, phi: f64) -> Option<(f32, f32)> {
+/// π/2, where the reduction's absolute error would matter) go to libm. Branch-free: the
+/// quadrant's swap and signs are bit masks.
+#[inline(always)]
+fn polar_fast(r: f64, phi: f64) -> (f64, f64, bool) {
     const P1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of π/2
     const P1T: f64 = 6.077_100_506_506_192_249_32e-11; // π/2 − P1
-    if !(phi >= 0.0 && phi < 8.0) {
-        return None;
-    }
-    let q = (phi * std::f64::consts::FRAC_2_PI + 0.5) as i32;
+    let in_range = (phi >= 0.0) & (phi < 8.0);
+    let q = (phi * std::f64::consts::FRAC_2_PI + 0.5) as i64; // saturating; NaN → 0
     let qf = q as f64;
     let tau = (phi - qf * P1) - qf * P1T;
     let z = tau * tau;
@@ -136,16 +159,15 @@ fn polar_fast(r: f64, phi: f64) -> Option<(f32, f32)> {
         let w = 1.0 - hz;
         w + (((1.0 - w) - hz) + z * p)
     };
-    // sin/cos of φ = τ + q·π/2.
-    let (c, s) = match q & 3 {
-        0 => (cos_t, sin_t),
-        1 => (-sin_t, cos_t),
-        2 => (-cos_t, -sin_t),
-        _ => (sin_t, -cos_t),
-    };
+    // cos φ, sin φ for φ = τ + q·π/2: quadrants 1 and 3 swap sin and cos; cos is negative in
+    // quadrants 1 and 2, sin in 2 and 3.
+    let swap = ((q & 1) as u64).wrapping_neg();
+    let (cb, sb) = (cos_t.to_bits(), sin_t.to_bits());
+    let c = f64::from_bits(((cb & !swap) | (sb & swap)) ^ ((((q + 1) & 2) as u64) << 62));
+    let s = f64::from_bits(((sb & !swap) | (cb & swap)) ^ (((q & 2) as u64) << 62));
     const TINY: f64 = 9.5367431640625e-07; // 2^-20
     let (x, y) = (r * c, r * s);
-    (c.abs() >= TINY && s.abs() >= TINY && rounds_stably_to_f32(x) && rounds_stably_to_f32(y)).then(|| (x as f32, y as f32))
+    (x, y, in_range & (c.abs() >= TINY) & (s.abs() >= TINY) & rounds_stably_to_f32(x) & rounds_stably_to_f32(y))
 }
 
 /// Fill `out` (length `a·b`) with stratified cosine-weighted directions about unit `n`, drawing the
@@ -193,9 +215,23 @@ pub fn cosine_hemisphere_sobol(n: [f32; 3], seed: u32, out: &mut [[f32; 3]]) {
     // `SobolPair::new(0, seed).point(k)` is `sobol_owen_2d(k, 0, seed)` with the seed's
     // scrambles hashed once per set instead of once per point.
     let pair = SobolPair::new(0, seed);
-    for (k, o) in out.iter_mut().enumerate() {
-        let [u1, u2] = pair.point(k as u32);
-        *o = cosine_dir(u1, u2, n, t, bt);
+    // In blocks: the points and radii, the polar map of the block, then the frame (the
+    // operations of `cosine_dir`, split into passes).
+    let (mut r, mut phi, mut zc) = ([0.0f64; POLAR_BLOCK], [0.0f64; POLAR_BLOCK], [0.0f32; POLAR_BLOCK]);
+    let (mut x, mut y) = ([0.0f32; POLAR_BLOCK], [0.0f32; POLAR_BLOCK]);
+    for (b, block) in out.chunks_mut(POLAR_BLOCK).enumerate() {
+        let m = block.len();
+        for i in 0..m {
+            let [u1, u2] = pair.point((b * POLAR_BLOCK + i) as u32);
+            r[i] = u1.sqrt();
+            phi[i] = 2.0 * PI * u2;
+            zc[i] = (1.0 - u1).max(0.0).sqrt() as f32;
+        }
+        polar_f32_block(&r[..m], &phi[..m], &mut x[..m], &mut y[..m]);
+        for (i, o) in block.iter_mut().enumerate() {
+            let (x, y, z) = (x[i], y[i], zc[i]);
+            *o = [x * t[0] + y * bt[0] + z * n[0], x * t[1] + y * bt[1] + z * n[1], x * t[2] + y * bt[2] + z * n[2]];
+        }
     }
 }
 
@@ -296,11 +332,24 @@ mod tests {
             let phi = 2.0 * std::f64::consts::PI * u2;
             let (x, y) = polar_f32(r, phi);
             assert_eq!((x.to_bits(), y.to_bits()), polar_libm(r, phi), "r {r:e}, phi {phi:e}");
-            fast += polar_fast(r, phi).is_some() as usize;
+            fast += polar_fast(r, phi).2 as usize;
         }
         // The fast path is the rule, libm the rare exception (an impossible bound if the
         // polynomials were off: every case would fail the margin test).
         assert!(fast as f64 > 0.9999 * count as f64, "fast path taken {fast} of {count} times");
+        // The block form (what the Sobol sets use) on the same kind of arguments.
+        let (mut rs, mut phis) = (vec![0.0f64; POLAR_BLOCK], vec![0.0f64; POLAR_BLOCK]);
+        let (mut xs, mut ys) = (vec![0.0f32; POLAR_BLOCK], vec![0.0f32; POLAR_BLOCK]);
+        for _ in 0..2000 {
+            for i in 0..POLAR_BLOCK {
+                rs[i] = rng.next_f64().sqrt();
+                phis[i] = 2.0 * std::f64::consts::PI * ((rng.next_u64() >> 32) as f64 / 4_294_967_296.0);
+            }
+            polar_f32_block(&rs, &phis, &mut xs, &mut ys);
+            for i in 0..POLAR_BLOCK {
+                assert_eq!((xs[i].to_bits(), ys[i].to_bits()), polar_libm(rs[i], phis[i]), "r {:e}, phi {:e}", rs[i], phis[i]);
+            }
+        }
         // Quadrant boundaries, tiny and huge radii, r = 0, φ at the ends of the range.
         for k in 0..=64u32 {
             for phi in [k as f64 * std::f64::consts::FRAC_PI_8, 2.0 * std::f64::consts::PI * k as f64 / 64.0, 2.0 * std::f64::consts::PI * (1.0 - k as f64 * 2f64.powi(-32))] {
