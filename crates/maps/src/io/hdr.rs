@@ -320,7 +320,8 @@ fn decode_block(img: &mut Image, hd: &Header, data: &[u8], offsets: &[usize], fi
     use rayon::prelude::*;
     let k = offsets.len() - 1;
     let (n1, n2) = (hd.n1, hd.n2);
-    let line = |a: usize| &data[offsets[a - first]..offsets[a - first + 1]];
+    // Scanline a's bytes and what follows in the window (slack for the decoder's 16-byte copies).
+    let line = |a: usize| &data[offsets[a - first]..];
     if hd.rows {
         // `-Y`: scanline a is row a (top first); `+Y`: row n1 − 1 − a (bottom first). Either way
         // scanlines first..first + k fill k consecutive rows from y0.
@@ -328,21 +329,21 @@ fn decode_block(img: &mut Image, hd: &Header, data: &[u8], offsets: &[usize], fi
         let row_len = 3 * hd.width;
         let rows = &mut img.data_mut()[y0 * row_len..(y0 + k) * row_len];
         rows.par_chunks_mut(row_len).enumerate().for_each_init(
-            || vec![0u8; 4 * n2],
+            || vec![0u8; 4 * plane_stride(n2)],
             |planes, (i, row)| {
                 let y = y0 + i;
                 let a = if hd.plus1 { n1 - 1 - y } else { y };
                 decode_planes(line(a), n2, planes);
-                conv.row(planes, row, hd.plus2);
+                conv.row(planes, n2, row, hd.plus2);
             },
         );
     } else {
-        let mut planes = vec![0u8; 4 * n2];
+        let mut planes = vec![0u8; 4 * plane_stride(n2)];
         let mut column = vec![0f32; 3 * n2];
         for a in first..first + k {
             decode_planes(line(a), n2, &mut planes);
             // `-Y`: pixel b of the scanline is row b (top first); `+Y`: row n2 − 1 − b.
-            conv.row(&planes, &mut column, !hd.plus2);
+            conv.row(&planes, n2, &mut column, !hd.plus2);
             let x = if hd.plus1 { a } else { n1 - 1 - a };
             for (y, px) in column.chunks_exact(3).enumerate() {
                 img.set(x, y, [px[0], px[1], px[2]]);
@@ -374,17 +375,23 @@ impl Conversion {
         m.map(|m| (2 * m as i32 + self.h) as f32 * s)
     }
 
-    /// Convert one scanline's planes (`r`, `g`, `b`, `e`, each `n` bytes) to `n` RGB floats in
-    /// `out` (`3n`), pixel `b` to `out[3b..]` when `forward`, else to `out[3(n − 1 − b)..]`.
-    fn row(&self, planes: &[u8], out: &mut [f32], forward: bool) {
-        let n = planes.len() / 4;
-        let (r, rest) = planes.split_at(n);
-        let (g, rest) = rest.split_at(n);
-        let (b, e) = rest.split_at(n);
+    /// Convert one scanline of `n` pixels, its planes as [`decode_planes`] leaves them, to `n`
+    /// RGB floats in `out` (`3n`): pixel `b` to `out[3b..]` when `forward`, else to
+    /// `out[3(n − 1 − b)..]`.
+    fn row(&self, planes: &[u8], n: usize, out: &mut [f32], forward: bool) {
+        let stride = plane_stride(n);
+        let plane = |c: usize| &planes[c * stride..c * stride + n];
+        let (r, g, b, e) = (plane(0), plane(1), plane(2), plane(3));
         // Exponent bytes 1..=10 give subnormal scales, which the bit construction below does
         // not make; rows with any (values below 2^-118, never in practice) take the table.
         let tiny = e.iter().fold(false, |t, &e| t | (e.wrapping_sub(1) < 10));
         if forward && !tiny {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU has AVX2 (checked just above).
+                unsafe { row_fast_avx2(r, g, b, e, self.h, out) };
+                return;
+            }
             row_fast(r, g, b, e, self.h, out);
         } else {
             for i in 0..n {
@@ -398,7 +405,7 @@ impl Conversion {
 /// [`Conversion::row`] for exponent bytes 0 or 11..=255, in order: `2^(e−137)` is built from
 /// its bits (biased exponent `e − 10`, masked to 0.0 for `e = 0`) so that the loop has no table
 /// look-up and no branch, and vectorizes.
-#[inline]
+#[inline(always)]
 fn row_fast(r: &[u8], g: &[u8], b: &[u8], e: &[u8], h: i32, out: &mut [f32]) {
     let n = e.len();
     let (r, g, b, out) = (&r[..n], &g[..n], &b[..n], &mut out[..3 * n]);
@@ -411,24 +418,57 @@ fn row_fast(r: &[u8], g: &[u8], b: &[u8], e: &[u8], h: i32, out: &mut [f32]) {
     }
 }
 
-/// Decode one scanline of `w` pixels, already checked by [`scan_scanline`] (so it is complete
-/// and well formed), into four planes: `planes[c·w..(c + 1)·w]` holds channel `c` (r, g, b, e).
+/// [`row_fast`] compiled for AVX2: 8 pixels a step instead of SSE2's 4.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn row_fast_avx2(r: &[u8], g: &[u8], b: &[u8], e: &[u8], h: i32, out: &mut [f32]) {
+    row_fast(r, g, b, e, h, out)
+}
+
+/// Bytes from one channel plane to the next in [`decode_planes`]'s buffer: `w` and room for
+/// the 16-byte stores that run past a plane's last packet.
+fn plane_stride(w: usize) -> usize {
+    w + 16
+}
+
+/// Decode one scanline of `w` pixels at the start of `src` (which may go on past it), already
+/// checked by [`scan_scanline`] (so it is complete and well formed), into four planes:
+/// `planes[c·s..c·s + w]` holds channel `c` (r, g, b, e), `s` = [`plane_stride`]`(w)`.
+///
+/// A run or literal is stored 16 bytes at a time, the bytes past its end overwritten by the next
+/// packet or left in the plane's slack: the runs of a real image are mostly 4–16 bytes long,
+/// where a `memset`/`memcpy` call per packet was a third of the decoding time.
 fn decode_planes(src: &[u8], w: usize, planes: &mut [u8]) {
-    let planes = &mut planes[..4 * w];
+    let stride = plane_stride(w);
+    let planes = &mut planes[..4 * stride];
     if is_rle(src, w) {
         let mut i = 4;
-        for plane in planes.chunks_exact_mut(w) {
+        for plane in planes.chunks_exact_mut(stride) {
             let mut x = 0;
             while x < w {
                 let c = src[i] as usize;
                 if c > 128 {
                     let n = c - 128;
-                    plane[x..x + n].fill(src[i + 1]);
+                    let v = [src[i + 1]; 16];
+                    let mut j = x;
+                    while j < x + n {
+                        plane[j..j + 16].copy_from_slice(&v);
+                        j += 16;
+                    }
                     i += 2;
                     x += n;
                 } else {
                     // c >= 1: checked.
-                    plane[x..x + c].copy_from_slice(&src[i + 1..i + 1 + c]);
+                    let lit = &src[i + 1..];
+                    if c.next_multiple_of(16) <= lit.len() {
+                        let mut j = 0;
+                        while j < c {
+                            plane[x + j..x + j + 16].copy_from_slice(&lit[j..j + 16]);
+                            j += 16;
+                        }
+                    } else {
+                        plane[x..x + c].copy_from_slice(&lit[..c]);
+                    }
                     i += 1 + c;
                     x += c;
                 }
@@ -439,19 +479,22 @@ fn decode_planes(src: &[u8], w: usize, planes: &mut [u8]) {
     // Flat pixels, with old-style (1,1,1,n) repeats of the previous pixel.
     let mut x = 0;
     let mut shift = 0;
-    for p in src.chunks_exact(4) {
+    let mut i = 0;
+    while x < w {
+        let p = &src[i..i + 4];
+        i += 4;
         if p[0] == 1 && p[1] == 1 && p[2] == 1 {
             // Checked: not at the start, within the scanline, and shift < 64 where it matters.
             let n = if shift < 64 { ((p[3] as u128) << shift) as usize } else { 0 };
             for c in 0..4 {
-                let v = planes[c * w + x - 1];
-                planes[c * w + x..c * w + x + n].fill(v);
+                let v = planes[c * stride + x - 1];
+                planes[c * stride + x..c * stride + x + n].fill(v);
             }
             x += n;
             shift += 8;
         } else {
             for c in 0..4 {
-                planes[c * w + x] = p[c];
+                planes[c * stride + x] = p[c];
             }
             x += 1;
             shift = 0;
@@ -515,6 +558,44 @@ fn take<'a>(data: &mut &'a [u8], n: usize) -> Result<&'a [u8], ScanError> {
 /// Check one scanline of `w` pixels at the front of `data` and skip it (advancing `data`): the
 /// counts of its runs are read, not their pixels.
 fn scan_scanline(data: &mut &[u8], w: usize) -> Result<(), ScanError> {
+    if let Some(len) = rle_scanline_len(data, w) {
+        *data = &data[len..];
+        return Ok(());
+    }
+    scan_scanline_exactly(data, w)
+}
+
+/// The length of the well-formed, complete new-style RLE scanline of `w` pixels at the start of
+/// `data`, if there is one (the common case, with no bookkeeping for errors); `None` for
+/// anything else, which [`scan_scanline_exactly`] then reads (and words the error for).
+#[inline]
+fn rle_scanline_len(data: &[u8], w: usize) -> Option<usize> {
+    if !is_rle(data, w) || (((data[2] as usize) << 8) | data[3] as usize) != w {
+        return None;
+    }
+    let mut i = 4;
+    for _ in 0..4 {
+        let mut x = 0;
+        while x < w {
+            let c = *data.get(i)? as usize;
+            // A run is 2 bytes for c − 128 pixels, a literal 1 + c bytes for c (c = 0 refused).
+            let (n, bytes) = if c > 128 { (c - 128, 2) } else { (c, 1 + c) };
+            if n == 0 {
+                return None;
+            }
+            x += n;
+            i += bytes;
+        }
+        // The last packet overran the plane, or its bytes the data.
+        if x != w {
+            return None;
+        }
+    }
+    (i <= data.len()).then_some(i)
+}
+
+/// [`scan_scanline`] step by step, with the exact error at the first problem.
+fn scan_scanline_exactly(data: &mut &[u8], w: usize) -> Result<(), ScanError> {
     if is_rle(data, w) {
         let len = ((data[2] as usize) << 8) | data[3] as usize;
         if len != w {
