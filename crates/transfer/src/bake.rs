@@ -47,7 +47,7 @@ use crate::progress::Progress;
 use crate::sampling::{cosine_hemisphere, cosine_hemisphere_sobol, sobol_seed, uniform_sphere, uniform_sphere_sobol, GLOSSY_STREAM_SALT};
 use crate::{MAX_GLOSSY_LMAX, MAX_LMAX, MAX_SAMPLES};
 use rayon::prelude::*;
-use shlight_geometry::{spawn_ray, Hit, Mesh, Ray, RayTracer};
+use shlight_geometry::{offset_origin, Hit, Mesh, Ray, RayTracer};
 use shlight_sh::{eval_basis, eval_basis_batch_serial};
 use shlight_sh::quadrature::SphereQuadrature;
 use shlight_sh::rng::Rng;
@@ -329,9 +329,19 @@ fn glossy_set(v: usize, o: &BakeOptions, ng: usize, dirs: &mut Vec<[f32; 3]>, w:
     }
 }
 
+/// `spawn_ray(p, n, d, eps, ∞)` for every direction d. Its origin depends on d only through the
+/// side of n·d (`offset_origin(p, ±n, eps)`), so both origins are computed once per vertex: the
+/// same bits as calling `spawn_ray` per ray, without a normalisation per ray.
 fn make_rays(p: [f32; 3], n: [f32; 3], dirs: &[[f32; 3]], eps: f32, rays: &mut Vec<Ray>) {
+    let front = offset_origin(p, n.map(|c| c * 1.0), eps);
+    let back = offset_origin(p, n.map(|c| c * -1.0), eps);
     rays.clear();
-    rays.extend(dirs.iter().map(|&d| spawn_ray(p, n, d, eps, f32::INFINITY)));
+    rays.extend(dirs.iter().map(|&d| Ray {
+        origin: if n[0] * d[0] + n[1] * d[1] + n[2] * d[2] >= 0.0 { front } else { back },
+        dir: d,
+        tmin: 0.0,
+        tmax: f32::INFINITY,
+    }));
 }
 
 #[inline]

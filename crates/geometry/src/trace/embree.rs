@@ -209,7 +209,7 @@ impl EmbreeTracer {
     }
 
     /// The order in which the packets take a batch's rays: grouped by the top bits of their
-    /// directions' Morton key ([`Ray::direction_key`]), so that each packet holds rays of nearby
+    /// directions' Morton key ([`coarse_direction_key`], the top bits of [`Ray::direction_key`]), so that each packet holds rays of nearby
     /// directions (a PRT bake's batch is a stratified grid or a Sobol net in (radius, angle)
     /// order, whose consecutive rays span a quarter turn of azimuth or the whole hemisphere).
     /// A counting sort on `log2(len)` bits (at least 4, at most 12: about one ray per bucket),
@@ -226,13 +226,13 @@ impl EmbreeTracer {
             return;
         }
         let bits = n.next_power_of_two().trailing_zeros().clamp(4, ORDER_MAX_BITS);
-        let shift = 32 - bits;
+        let shift = ORDER_MAX_BITS - bits;
         let buckets = 1usize << bits;
         let start = &mut buf.start;
         start.clear();
         start.resize(buckets + 1, 0);
         buf.keys.clear();
-        buf.keys.extend(rays.iter().map(|r| (r.direction_key() >> shift) as u16));
+        buf.keys.extend(rays.iter().map(|r| (coarse_direction_key(r.dir) >> shift) as u16));
         for &k in &buf.keys {
             start[k as usize + 1] += 1;
         }
@@ -343,6 +343,29 @@ impl EmbreeTracer {
 
 /// Key bits of the packet order's counting sort at most (4096 buckets).
 const ORDER_MAX_BITS: u32 = 12;
+
+/// The top [`ORDER_MAX_BITS`] bits of [`Ray::direction_key`] (up to rounding at the cell
+/// borders, which moves a ray to a neighbouring bucket): 6 bits per octahedral coordinate, one
+/// reciprocal instead of two divisions. Only the packets' speed depends on it.
+#[inline(always)]
+fn coarse_direction_key(d: [f32; 3]) -> u32 {
+    let inv = 1.0 / (d[0].abs() + d[1].abs() + d[2].abs());
+    let (mut x, mut y) = (d[0] * inv, d[1] * inv);
+    if d[2] < 0.0 {
+        let (ax, ay) = (x.abs(), y.abs());
+        x = (1.0 - ay).copysign(x);
+        y = (1.0 - ax).copysign(y);
+    }
+    // [−1, 1] → 0..=63 (NaN → 0 by the saturating cast).
+    let q = |c: f32| (((c * 0.5 + 0.5) * 64.0) as u32).min(63);
+    let spread = |v: u32| {
+        let mut v = v;
+        v = (v | (v << 4)) & 0x0f0f;
+        v = (v | (v << 2)) & 0x3333;
+        (v | (v << 1)) & 0x5555
+    };
+    spread(q(x)) | (spread(q(y)) << 1)
+}
 
 /// The packet order of one batch ([`EmbreeTracer::packet_order`]) and its scratch.
 struct PacketOrder {
