@@ -14,6 +14,9 @@
 //! largest value over the map's peak, and the same for the exact series at the chosen orders
 //! (no grid: `shrm::exact_shade`), which separates the truncation from the interpolation; then
 //! the five worst pairs.
+//! `--grid N` fixes the grid (the orders are still chosen for ε); with `--where` the map is
+//! also compared with the exact series at its orders (the grid's own error).
+//! `--project L` projects the lighting to L instead of `lighting_lmax_for` (at least 32).
 //! `--gains SPEC` prints the BRDF's zonal-equivalent gains `g_l/g_0` every 4 bands (and, after
 //! the slash, the p = 0 part of the band gain) and `lighting_lmax_for`, then stops.
 //!
@@ -141,6 +144,8 @@ fn main() {
     let (mut env_n, mut k, mut eps, mut brdfs, mut maps) = (256usize, 1024usize, DEFAULT_EPSILON, Vec::<String>::new(), Vec::<String>::new());
     let mut where_ = false;
     let mut factor = String::new();
+    let mut grid: Option<usize> = None;
+    let mut project_to: Option<usize> = None;
     let mut orders: Vec<(usize, usize)> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -152,6 +157,11 @@ fn main() {
             "--brdf" => brdfs.push(val()),
             "--where" => where_ = true,
             "--factor" => factor = val(),
+            // The grid given (the orders still chosen for ε): to see what the grid costs.
+            "--grid" => grid = Some(val().parse().expect("--grid N")),
+            // Project the lighting to L instead of `lighting_lmax_for` (what a higher
+            // MAX_AUTO_LIGHT_LMAX would do; the order choice may then use every band to L).
+            "--project" => project_to = Some(val().parse().expect("--project L")),
             "--orders" => {
                 // P_L,P_B (P_B may exceed the maps' limit of 16): the exact series at these orders
                 // (3-D quadrature coefficients, no grid) against brute force, with --where's bins.
@@ -224,9 +234,9 @@ fn main() {
                 continue;
             }
             let t0 = Instant::now();
-            let lhi = lighting_lmax_for(&brdf).expect("orders").max(32);
+            let lhi = project_to.unwrap_or_else(|| lighting_lmax_for(&brdf).expect("orders").max(32));
             let light = project(&map, &ProjectOptions::new(lhi)).expect("projection");
-            let c = choose_orders(&brdf, eps, None, None, None, &Spectrum::of(&light), DEFAULT_MAX_BYTES).expect("orders");
+            let c = choose_orders(&brdf, eps, None, None, grid, &Spectrum::of(&light), DEFAULT_MAX_BYTES).expect("orders");
             let co = coefficients(&brdf, c.lmax, c.view_lmax).expect("coefficients");
             let shrm = build(&light, &brdf, &co, c.lmax, c.view_lmax, c.size).expect("build");
             let secs = t0.elapsed().as_secs_f64();
@@ -244,6 +254,10 @@ fn main() {
                 let exact: Vec<f64> = pr.par_iter().map(|(n, v)| lum(&exact_shade(&light, &co, brdf.frame(), c.lmax, c.view_lmax, *n, *v).expect("exact")).max(0.0)).collect();
                 eprintln!("{name} {spec}: P_L {} P_B {} grid {}", c.lmax, c.view_lmax, c.size);
                 where_report(&pr, &got, &exact, &want);
+                // The grid's own error: the map against the exact series at its orders.
+                let peak = want.iter().fold(0.0f64, |a, b| a.max(*b));
+                let (gm, gx) = got.iter().zip(&exact).fold((0.0, 0.0f64), |(m, x), (g, e)| (m + (g - e).abs(), x.max((g - e).abs())));
+                eprintln!("  grid error (map − exact series): mean {:.4} of the peak, largest {:.4} of the peak", gm / got.len() as f64 / peak, gx / peak);
             }
             let (mf, mc, mu, mx, mn, cl) = measures(&got, &signed, &want);
             eprintln!("{name} {spec}: estimate {:?} (meets {}, reliable {}); measured mean {mf:.4} max {mx:.4}", c.directional, c.meets_target, c.reliable);

@@ -602,10 +602,19 @@ pub fn view_factor_moments(c: &BrdfCoeffs) -> Vec<[f64; 3]> {
     out
 }
 
-/// The highest lighting order [`lighting_lmax_for`] asks for: 64 (Phong s = 256 needs 56;
-/// projecting a 1000×1000 probe to 64 takes seconds; the microfacet models' slowly decaying
-/// gains would otherwise ask for the 160 of [`MAX_LIGHT_LMAX`]).
-pub const MAX_AUTO_LIGHT_LMAX: usize = 64;
+/// The highest lighting order [`lighting_lmax_for`] asks for: 96 (Phong s = 256 asks for 69;
+/// the microfacet models' slowly decaying gains would otherwise ask for the 160 of
+/// [`MAX_LIGHT_LMAX`]: GGX α = 0.1 still has 4·10⁻³ of band 0 at l = 96). 64 until the view
+/// convergence study of issue 14 (docs/glossy.md, "Largest error against view degree"): at 64,
+/// α = 0.1 maps are limited by the lighting degree (mean relative error 7.3 % on the lat-long
+/// Grace probe at the default orders, 3.3 % at 96), at twice the build time.
+pub const MAX_AUTO_LIGHT_LMAX: usize = 96;
+
+/// How far the BRDF's probe coefficients grow by doubling before they stop even though their
+/// gains are not yet negligible ([`lighting_lmax_for`], [`choose_orders`]; the last doubling may
+/// pass it: GGX α = 0.1 stops at 100). Kept at the 64 the probe had before
+/// [`MAX_AUTO_LIGHT_LMAX`] became 96, so that the error model of a given lighting is unchanged.
+const PROBE_GROWTH_LMAX: usize = 64;
 
 /// The last band whose gain is at least [`NEGLIGIBLE_GAIN`] of band 0's, plus one, from
 /// coefficients `c`.
@@ -626,7 +635,7 @@ fn probe_coefficients(brdf: &Brdf, lmax: Option<usize>, view_lmax: Option<usize>
         let c = coefficients(brdf, probe_l, probe_p)?;
         let g = zonal_gains(&c);
         let tail = g[probe_l * 3 / 4..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        if tail < NEGLIGIBLE_GAIN * g[0].abs() || probe_l >= MAX_AUTO_LIGHT_LMAX.max(lmax.unwrap_or(0) + 8) {
+        if tail < NEGLIGIBLE_GAIN * g[0].abs() || probe_l >= PROBE_GROWTH_LMAX.max(lmax.unwrap_or(0) + 8) {
             return Ok(c);
         }
         probe_l = (probe_l * 2).min(MAX_LIGHT_LMAX);
@@ -998,7 +1007,31 @@ impl DirectionModel {
         let need = (e.mean_parts[1] / left_m).max(if peak { e.max_parts[1] / left_x } else { 0.0 }).sqrt().ceil();
         need.min(4096.0) as usize
     }
+
+    /// The grid of a candidate that misses ε: [`DirectionModel::grid_for`], except that the
+    /// grid's largest error may take [`MISS_GRID_FRACTION`] of the truncation's where that is
+    /// more than the target leaves. The truncation's largest error is taken as at least the
+    /// estimate two view degrees below the probe's (`probe_p − 2`): the model sees no view degree
+    /// above the probe's, so at `p_b = probe_p` its own estimate lacks exactly what the last
+    /// degrees still change (GGX α = 0.3, F0 0.9, lat-long Grace probe, P_L 33: 0.77 % of the
+    /// peak at P_B 16, 5.4 % at 14; measured 4.7 %). A grid finer than a fraction of that does
+    /// not lower the measured error and costs memory as `N²` (docs/glossy.md, "Default accuracy").
+    fn grid_for_miss(&self, p_l: usize, p_b: usize, probe_p: usize, epsilon: f64, share_floor: f64) -> usize {
+        let e = self.estimate(p_l, p_b, 1);
+        let t = self.estimate(p_l, p_b, 1 << 20);
+        let unseen_view = if probe_p >= 2 { self.estimate(p_l, p_b.min(probe_p - 2), 1 << 20).max_parts[0] } else { 0.0 };
+        let floor_x = t.max_parts[0].max(unseen_view);
+        let left_m = (epsilon - t.mean_parts[0]).max(share_floor * epsilon);
+        let left_x = (PEAK_FRACTION * epsilon - t.max_parts[0]).max(share_floor * PEAK_FRACTION * epsilon).max(MISS_GRID_FRACTION * floor_x);
+        let need = (e.mean_parts[1] / left_m).max(e.max_parts[1] / left_x).sqrt().ceil();
+        need.min(4096.0) as usize
+    }
 }
+
+/// For a map that misses ε, the fraction of its truncation's largest error (as
+/// [`choose_orders`] bounds it from below) that the grid's interpolation may add in the peak
+/// measure.
+pub const MISS_GRID_FRACTION: f64 = 1.0 / 3.0;
 
 /// The per-direction estimate of a map of `brdf` with lighting degree `lmax` on `n` grid steps
 /// under `spectrum`, at the largest view degree the model sees (16; 0 for view-independent
@@ -1171,7 +1204,8 @@ pub fn choose_orders(
                         best = Some((bytes, l, p, n));
                     }
                 } else if best.is_none() {
-                    let n = grid(l, p, 1.0 - share, true);
+                    // A miss: no grid finer than a fraction of its truncation error.
+                    let n = size.unwrap_or_else(|| model.grid_for_miss(l, p, probe_p, epsilon, 1.0 - share).max(energy_grid(l, p)).min(largest_n(p)).max(2));
                     let d = model.estimate(l, p, n);
                     let rms = estimate_error(&probe, l, p, n, spectrum).total();
                     let over = |x: f64, f: f64| (x - f).max(0.0);
