@@ -208,20 +208,20 @@ impl EmbreeTracer {
         }
     }
 
-    /// The order in which the packets take a batch's rays: grouped by the top bits of their
-    /// directions' Morton key ([`coarse_direction_key`], the top bits of [`Ray::direction_key`]), so that each packet holds rays of nearby
+    /// The order in which the packets take a batch's rays: grouped by a 12-bit Morton key of
+    /// their directions ([`coarse_direction_key`]), so that each packet holds rays of nearby
     /// directions (a PRT bake's batch is a stratified grid or a Sobol net in (radius, angle)
     /// order, whose consecutive rays span a quarter turn of azimuth or the whole hemisphere).
-    /// A counting sort on `log2(len)` bits (at least 4, at most 12: about one ray per bucket),
-    /// rays of one bucket in index order; a full sort of the 32-bit keys gave the same speed at
-    /// several times the sorting cost. Batches of at most N rays, or with `sort` false, keep
+    /// A counting sort on the key's top `log2(len)` bits (at least 4: about one ray per bucket),
+    /// rays of one bucket in index order. A full sort of 32-bit keys gave Embree the same work
+    /// (perf samples within 2 %) at 2.5 times the ordering cost. Batches of at most N rays keep
     /// their order. Only the speed depends on the order: every ray's answer is a function of the
     /// ray alone.
-    fn packet_order<const N: usize>(rays: &[Ray], sort: bool, buf: &mut PacketOrder) {
+    fn packet_order<const N: usize>(rays: &[Ray], buf: &mut PacketOrder) {
         let n = rays.len();
         let order = &mut buf.order;
         order.clear();
-        if !sort || n <= N {
+        if n <= N {
             order.extend(0..n as u32);
             return;
         }
@@ -271,11 +271,10 @@ impl EmbreeTracer {
         any
     }
 
-    /// Packets of N rays: the batch sorted by direction first when `sort` (see
-    /// [`EmbreeTracer::packet_order`]), else in the caller's order.
-    fn occluded_packets<const N: usize>(&self, rays: &[Ray], sort: bool, out: &mut [bool]) {
+    /// Packets of N rays, in [`EmbreeTracer::packet_order`].
+    fn occluded_packets<const N: usize>(&self, rays: &[Ray], out: &mut [bool]) {
         PACKET_ORDER.with_borrow_mut(|buf| {
-            Self::packet_order::<N>(rays, sort, buf);
+            Self::packet_order::<N>(rays, buf);
             for idx in buf.order.chunks(N) {
                 let mut p = sys::RTCRayPacket::<N>::zeroed();
                 let mut valid = [0i32; N];
@@ -290,9 +289,9 @@ impl EmbreeTracer {
         });
     }
 
-    fn closest_packets<const N: usize>(&self, rays: &[Ray], sort: bool, out: &mut [Option<Hit>]) {
+    fn closest_packets<const N: usize>(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         PACKET_ORDER.with_borrow_mut(|buf| {
-            Self::packet_order::<N>(rays, sort, buf);
+            Self::packet_order::<N>(rays, buf);
             for idx in buf.order.chunks(N) {
                 let mut rh = sys::RTCRayHitPacket::<N> { ray: sys::RTCRayPacket::zeroed(), hit: sys::RTCHitPacket::invalid() };
                 let mut valid = [0i32; N];
@@ -344,9 +343,9 @@ impl EmbreeTracer {
 /// Key bits of the packet order's counting sort at most (4096 buckets).
 const ORDER_MAX_BITS: u32 = 12;
 
-/// The top [`ORDER_MAX_BITS`] bits of [`Ray::direction_key`] (up to rounding at the cell
-/// borders, which moves a ray to a neighbouring bucket): 6 bits per octahedral coordinate, one
-/// reciprocal instead of two divisions. Only the packets' speed depends on it.
+/// A 12-bit sort key of a direction: the Morton interleave of its octahedral map's two
+/// coordinates, 6 bits each (nearby directions get nearby keys, except across the map's seams).
+/// Non-finite or zero directions get some key (they are invalid rays and never hit anyway).
 #[inline(always)]
 fn coarse_direction_key(d: [f32; 3]) -> u32 {
     let inv = 1.0 / (d[0].abs() + d[1].abs() + d[2].abs());
@@ -414,59 +413,40 @@ impl RayTracer for EmbreeTracer {
 
     fn occluded_coherent(&self, rays: &[Ray], out: &mut [bool]) {
         assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
-        self.occluded_in_mode(rays, true, out)
+        self.occluded_in_mode(rays, out)
     }
 
     fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
-        self.closest_in_mode(rays, true, out)
-    }
-
-    fn packet_width(&self) -> usize {
-        match self.mode {
-            TraceMode::Single => 1,
-            TraceMode::Packet4 => 4,
-            TraceMode::Packet8 | TraceMode::Stream => 8,
-            TraceMode::Packet16 => 16,
-        }
-    }
-
-    fn occluded_packed(&self, rays: &[Ray], out: &mut [bool]) {
-        assert_eq!(rays.len(), out.len(), "occluded: one output per ray");
-        self.occluded_in_mode(rays, false, out)
-    }
-
-    fn closest_hit_packed(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
-        assert_eq!(rays.len(), out.len(), "closest_hit: one output per ray");
-        self.closest_in_mode(rays, false, out)
+        self.closest_in_mode(rays, out)
     }
 }
 
 impl EmbreeTracer {
-    /// A batch in the tracer's mode; packets sort it by direction first when `sort`.
-    fn occluded_in_mode(&self, rays: &[Ray], sort: bool, out: &mut [bool]) {
+    /// A coherent batch in the tracer's mode.
+    fn occluded_in_mode(&self, rays: &[Ray], out: &mut [bool]) {
         match self.mode {
             TraceMode::Single => self.occluded_single(rays, out),
-            TraceMode::Packet4 => self.occluded_packets::<4>(rays, sort, out),
-            TraceMode::Packet8 => self.occluded_packets::<8>(rays, sort, out),
-            TraceMode::Packet16 => self.occluded_packets::<16>(rays, sort, out),
+            TraceMode::Packet4 => self.occluded_packets::<4>(rays, out),
+            TraceMode::Packet8 => self.occluded_packets::<8>(rays, out),
+            TraceMode::Packet16 => self.occluded_packets::<16>(rays, out),
             #[cfg(not(embree4))]
             TraceMode::Stream => self.occluded_stream(rays, out),
             #[cfg(embree4)]
-            TraceMode::Stream => self.occluded_packets::<8>(rays, sort, out),
+            TraceMode::Stream => self.occluded_packets::<8>(rays, out),
         }
     }
 
-    fn closest_in_mode(&self, rays: &[Ray], sort: bool, out: &mut [Option<Hit>]) {
+    fn closest_in_mode(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         match self.mode {
             TraceMode::Single => self.closest_single(rays, out),
-            TraceMode::Packet4 => self.closest_packets::<4>(rays, sort, out),
-            TraceMode::Packet8 => self.closest_packets::<8>(rays, sort, out),
-            TraceMode::Packet16 => self.closest_packets::<16>(rays, sort, out),
+            TraceMode::Packet4 => self.closest_packets::<4>(rays, out),
+            TraceMode::Packet8 => self.closest_packets::<8>(rays, out),
+            TraceMode::Packet16 => self.closest_packets::<16>(rays, out),
             #[cfg(not(embree4))]
             TraceMode::Stream => self.closest_stream(rays, out),
             #[cfg(embree4)]
-            TraceMode::Stream => self.closest_packets::<8>(rays, sort, out),
+            TraceMode::Stream => self.closest_packets::<8>(rays, out),
         }
     }
 }

@@ -43,31 +43,6 @@ impl Ray {
             && self.tmin <= self.tmax
             && !self.tmax.is_nan()
     }
-
-    /// A 32-bit sort key of the direction (world frame): the Morton interleave of its octahedral
-    /// map's two 16-bit coordinates, so that nearby directions get nearby keys (except across the
-    /// map's seams). Packet tracers order coherent batches by it. Non-finite or zero directions
-    /// get some key (they are invalid rays and never hit anyway).
-    pub fn direction_key(&self) -> u32 {
-        let d = self.dir;
-        let l1 = d[0].abs() + d[1].abs() + d[2].abs();
-        let (mut x, mut y) = (d[0] / l1, d[1] / l1);
-        if d[2] < 0.0 {
-            let (ax, ay) = (x.abs(), y.abs());
-            x = (1.0 - ay).copysign(x);
-            y = (1.0 - ax).copysign(y);
-        }
-        // [−1, 1] → [0, 65535] (NaN → 0 by the saturating cast).
-        let q = |c: f32| ((c * 0.5 + 0.5) * 65535.0) as u32;
-        let spread = |v: u32| {
-            let mut v = v & 0xffff;
-            v = (v | (v << 8)) & 0x00ff_00ff;
-            v = (v | (v << 4)) & 0x0f0f_0f0f;
-            v = (v | (v << 2)) & 0x3333_3333;
-            (v | (v << 1)) & 0x5555_5555
-        };
-        spread(q(x)) | (spread(q(y)) << 1)
-    }
 }
 
 /// The closest intersection of a ray: the triangle's index in the mesh, the barycentric weights
@@ -110,27 +85,6 @@ pub trait RayTracer: Send + Sync {
     }
     /// [`RayTracer::closest_hit`] for a coherent batch, as [`RayTracer::occluded_coherent`].
     fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
-        self.closest_hit(rays, out)
-    }
-
-    /// Rays per packet of [`RayTracer::occluded_packed`]/[`RayTracer::closest_hit_packed`]: 1
-    /// for single-ray tracing (obvhs, [`TraceMode::Single`]), else the packet width of the
-    /// tracer's [`TraceMode`] (8 for [`TraceMode::Stream`], whose stream Embree cuts into packets
-    /// itself). A caller that can put `packet_width()` mutually coherent rays next to each other
-    /// (e.g. rank k of the sorted directions of that many neighbouring vertices) uses the packed
-    /// calls; with 1 it gains nothing over the plain ones.
-    fn packet_width(&self) -> usize {
-        1
-    }
-    /// [`RayTracer::occluded`] for a batch the caller has already laid out for packets: each run
-    /// of [`RayTracer::packet_width`] consecutive rays is traced as one packet, in the given
-    /// order (nothing is re-sorted). Invalid rays are inactive lanes (they never hit). Every
-    /// ray's answer is that of the single-ray query (the rules of [`TraceMode`]).
-    fn occluded_packed(&self, rays: &[Ray], out: &mut [bool]) {
-        self.occluded(rays, out)
-    }
-    /// [`RayTracer::closest_hit`] for a batch laid out for packets, as [`RayTracer::occluded_packed`].
-    fn closest_hit_packed(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         self.closest_hit(rays, out)
     }
 
@@ -389,16 +343,6 @@ impl RayTracer for TwinResolved {
     }
     fn closest_hit_coherent(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
         self.inner.closest_hit_coherent(rays, out);
-        self.twins.resolve_all(rays, out);
-    }
-    fn packet_width(&self) -> usize {
-        self.inner.packet_width()
-    }
-    fn occluded_packed(&self, rays: &[Ray], out: &mut [bool]) {
-        self.inner.occluded_packed(rays, out)
-    }
-    fn closest_hit_packed(&self, rays: &[Ray], out: &mut [Option<Hit>]) {
-        self.inner.closest_hit_packed(rays, out);
         self.twins.resolve_all(rays, out);
     }
 }
