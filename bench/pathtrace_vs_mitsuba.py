@@ -39,6 +39,9 @@ Usage (from anywhere; builds nothing -- give the binaries):
       [--before [LABEL=]OLD_BINARY ...] [--spp 1024] [--runs 8] [--variants scalar_rgb,llvm_ad_rgb] \
       [--json runs.json]
 
+`--cpu-time 1,64,1024` (with e.g. `--size 80x60 --runs 3`) measures the shlight binaries alone:
+CPU time of the whole command on one thread, interleaved, and the cost per sample.
+
 `--before` (repeatable) adds the rows of another shlight binary (e.g. one built from the commit
 before the Sobol sampler, `git worktree add /tmp/before COMMIT && cargo build --release -p shlight
 --manifest-path /tmp/before/Cargo.toml`) to the same run.
@@ -47,6 +50,7 @@ import argparse
 import json
 import os
 import re
+import resource
 import subprocess
 import sys
 import tempfile
@@ -95,13 +99,13 @@ def camera(width, height):
     return eye, c, np.array([0.0, 1.0, 0.0])
 
 
-def shlight_run(binary, latlong, cam, width, height, spp, seed, out):
+def shlight_run(binary, latlong, cam, width, height, spp, seed, out, threads=2):
     eye, target, up = cam
     cam_arg = ",".join(f"{v:.9g}" for v in [*eye, *target, *up, FOV])
     cmd = [binary, "render", MESH, "--light", latlong, "--mode", "reference", "--spp", str(spp), "--bounces", "2",
            "--seed", str(seed), "--size", f"{width}x{height}", "--camera", cam_arg, "--albedo", str(ALBEDO),
            "--background", "black", "--backfaces", "two-sided", "--sampling", "mis", "-o", out]
-    env = dict(os.environ, RAYON_NUM_THREADS="2")
+    env = dict(os.environ, RAYON_NUM_THREADS=str(threads))
     r = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if r.returncode != 0:
         sys.exit(f"{' '.join(cmd)} failed:\n{r.stderr}")
@@ -158,6 +162,30 @@ def interior(covered):
     m[1:-1, 1:-1] = np.logical_and.reduce([c[1 + dy:c.shape[0] - 1 + dy, 1 + dx:c.shape[1] - 1 + dx]
                                            for dy in (-1, 0, 1) for dx in (-1, 0, 1)])
     return m
+
+
+def cpu_time_table(binaries, latlong, cam, width, height, spps, runs, out):
+    """CPU time (user + sys of the child, one thread: the machine's load barely enters) of each
+    binary's whole command at each spp, seeds 1..runs, every binary and spp in turn per seed.
+    Prints the medians, and the cost per sample between the first and the last spp (the fixed
+    part -- reading, the BVH, the environment tables -- cancels)."""
+    cpu = {(label, spp): [] for label, _ in binaries for spp in spps}
+    for k in range(runs):
+        for j in range(len(binaries)):
+            label, b = binaries[(j + k) % len(binaries)]
+            for spp in spps:
+                r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                shlight_run(b, latlong, cam, width, height, spp, 1 + k, out, threads=1)
+                r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpu[label, spp].append(r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime)
+        print(f"  seed {1 + k}/{runs} done, load {os.getloadavg()[0]:.2f}", flush=True)
+    lo, hi = spps[0], spps[-1]
+    print(f"\n| shlight | " + " | ".join(f"CPU s at {s} spp (median of {runs})" for s in spps)
+          + f" | CPU ms per spp ({lo} to {hi}) |")
+    print("|---|" + "---|" * (len(spps) + 1))
+    for label, _ in binaries:
+        med = [float(np.median(cpu[label, s])) for s in spps]
+        print(f"| {label} | " + " | ".join(f"{m:.3f}" for m in med) + f" | {1000 * (med[-1] - med[0]) / (hi - lo):.2f} |")
 
 
 def parse_binaries(shlight, before):
@@ -217,10 +245,11 @@ def main():
     ap.add_argument("--check-spp", type=int, default=64, help="spp of the scene check's renders")
     ap.add_argument("--bootstrap", type=int, default=2000, help="bootstrap replicates over seeds for the intervals")
     ap.add_argument("--json", help="write every run's time and the summary to this file")
+    ap.add_argument("--cpu-time", metavar="SPP,SPP,...",
+                    help="instead of the comparison: CPU time of the shlight binaries alone, one thread, at these spp "
+                         "(e.g. 1,64,1024 with --size 80x60 --runs 3)")
     a = ap.parse_args()
     width, height = map(int, a.size.split("x"))
-    import drjit as dr
-    import mitsuba as mi
 
     with tempfile.TemporaryDirectory() as tmp:
         latlong = os.path.join(tmp, "grace_latlong.pfm")
@@ -228,6 +257,15 @@ def main():
                        check=True, capture_output=True)
         cam = camera(width, height)
         out = os.path.join(tmp, "out.pfm")
+        if a.cpu_time:
+            print(f"host: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; {width}x{height}, one thread, "
+                  f"K = {a.runs} seeds", flush=True)
+            spps = sorted(int(x) for x in a.cpu_time.split(","))
+            cpu_time_table(parse_binaries(a.shlight, a.before), latlong, cam, width, height, spps, a.runs, out)
+            return
+        import drjit as dr
+        import mitsuba as mi
+
         print(f"host: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; mitsuba {mi.__version__}, "
               f"{width}x{height}, {a.spp} spp, K = {a.runs} runs each, camera eye {np.round(cam[0], 4).tolist()}",
               flush=True)
