@@ -42,22 +42,24 @@ pub fn decode_with(bytes: &[u8], file: &Path, decoding: RgbeDecoding) -> Result<
     decode_window(&mut MemoryWindow { rest: bytes }, bytes.len() as u64, file, decoding)
 }
 
-/// The buffer [`crate::io::read_image`] streams an RGBE file through: 1 MiB, about 110
-/// scanlines of a 4096-wide RLE lat-long, 1 % of its decoded image (it grows, doubling, only
-/// for a header or a single scanline longer than that).
-pub const STREAM_BUFFER_BYTES: usize = 1 << 20;
+/// The buffers [`crate::io::read_image`] streams an RGBE file through: two of 512 KiB (one
+/// decoded while the next is read and scanned), each about 55 scanlines of a 4096-wide RLE
+/// lat-long, together 1 % of its decoded image (they grow, doubling, only for a header or a
+/// single scanline longer than that).
+pub const STREAM_BUFFER_BYTES: usize = 1 << 19;
 
-/// Decode an RGBE file from `reader` (read from its start) through a buffer of
-/// `buffer_bytes` (refilled as its scanlines are decoded; grown only when one header or
-/// scanline does not fit), with the same results and the same errors as [`decode_with`] on
-/// the same bytes. `file_len` is the file's length, which the header's size is checked against
+/// Decode an RGBE file from `reader` (read from its start) through two buffers of
+/// `buffer_bytes` (the scanlines in one decoded in parallel while the next is read and its
+/// scanlines located; grown only when one header or scanline does not fit), with the same
+/// results and the same errors as [`decode_with`] on the same bytes. `file_len` is the file's length, which the header's size is checked against
 /// before the image is allocated (as [`decode_with`] checks the bytes it is given); `file` names
 /// the file in errors. A reader that yields more than [`crate::limits::MAX_IMAGE_FILE_BYTES`]
 /// (a file that grows while it is read) is refused.
-pub fn read_stream<R: Read>(reader: R, file_len: u64, file: &Path, decoding: RgbeDecoding, buffer_bytes: usize) -> Result<Image, MapError> {
+pub fn read_stream<R: Read + Send>(reader: R, file_len: u64, file: &Path, decoding: RgbeDecoding, buffer_bytes: usize) -> Result<Image, MapError> {
     let mut w = ReaderWindow {
         reader,
         buf: Vec::new(),
+        spare: Vec::new(),
         lo: 0,
         hi: 0,
         eof: false,
@@ -81,6 +83,16 @@ trait Window {
     /// Make more bytes after the current ones available, or learn that there are none
     /// ([`Window::at_end`]); called only when not at the end.
     fn refill(&mut self) -> Result<(), MapError>;
+    /// Run `work` on the bytes at hand while, at the same time where it can, the window moves
+    /// `used` bytes on and reads more after them; then run `then` on the new window's bytes
+    /// (and whether it is at the end) and return what it returns. Called only when not at the
+    /// end.
+    fn overlap<T: Send>(
+        &mut self,
+        used: usize,
+        work: impl FnOnce(&[u8]) + Send,
+        then: impl FnOnce(&[u8], bool) -> T + Send,
+    ) -> Result<T, MapError>;
 }
 
 /// The whole input in memory: always at its end.
@@ -101,12 +113,19 @@ impl Window for MemoryWindow<'_> {
     fn refill(&mut self) -> Result<(), MapError> {
         Ok(())
     }
+    fn overlap<T: Send>(&mut self, used: usize, work: impl FnOnce(&[u8]) + Send, then: impl FnOnce(&[u8], bool) -> T + Send) -> Result<T, MapError> {
+        work(self.rest);
+        self.consume(used);
+        Ok(then(self.rest, true))
+    }
 }
 
-/// A reader seen through `buf[lo..hi]`.
+/// A reader seen through `buf[lo..hi]`; `spare` is the buffer the next bytes are read into
+/// while `buf`'s are decoded ([`Window::overlap`]).
 struct ReaderWindow<'a, R> {
     reader: R,
     buf: Vec<u8>,
+    spare: Vec<u8>,
     lo: usize,
     hi: usize,
     eof: bool,
@@ -117,7 +136,35 @@ struct ReaderWindow<'a, R> {
     file: &'a Path,
 }
 
-impl<R: Read> Window for ReaderWindow<'_, R> {
+/// Read from `reader` into `buf[hi..]` until it is full or the input ends; returns the new `hi`
+/// and whether the input ended. `read_total` counts the bytes read, refused past the image file
+/// cap (a file that grows while it is read).
+fn fill(reader: &mut impl Read, buf: &mut [u8], mut hi: usize, read_total: &mut u64, file: &Path) -> Result<(usize, bool), MapError> {
+    use std::io::{Error, ErrorKind};
+    let io_err = |source| MapError::Io { file: file.to_path_buf(), source };
+    let mut eof = false;
+    while hi < buf.len() {
+        match reader.read(&mut buf[hi..]) {
+            Ok(0) => {
+                eof = true;
+                break;
+            }
+            Ok(n) => {
+                hi += n;
+                *read_total += n as u64;
+            }
+            Err(e) if e.kind() == ErrorKind::Interrupted => {}
+            Err(e) => return Err(io_err(e)),
+        }
+    }
+    let max = crate::limits::MAX_IMAGE_FILE_BYTES;
+    if *read_total > max {
+        return Err(io_err(Error::new(ErrorKind::InvalidData, format!("the file grew past the {max} bytes an image file may have while it was read"))));
+    }
+    Ok((hi, eof))
+}
+
+impl<R: Read + Send> Window for ReaderWindow<'_, R> {
     fn bytes(&self) -> &[u8] {
         &self.buf[self.lo..self.hi]
     }
@@ -143,28 +190,38 @@ impl<R: Read> Window for ReaderWindow<'_, R> {
                 .map_err(|_| io_err(Error::new(ErrorKind::OutOfMemory, format!("cannot allocate {size} bytes to read the file"))))?;
             self.buf.resize(size, 0);
         }
-        while self.hi < self.buf.len() {
-            match self.reader.read(&mut self.buf[self.hi..]) {
-                Ok(0) => {
-                    self.eof = true;
-                    break;
-                }
-                Ok(n) => {
-                    self.hi += n;
-                    self.read_total += n as u64;
-                }
-                Err(e) if e.kind() == ErrorKind::Interrupted => {}
-                Err(e) => return Err(io_err(e)),
-            }
-        }
-        let max = crate::limits::MAX_IMAGE_FILE_BYTES;
-        if self.read_total > max {
-            return Err(io_err(Error::new(
-                ErrorKind::InvalidData,
-                format!("the file grew past the {max} bytes an image file may have while it was read"),
-            )));
-        }
+        (self.hi, self.eof) = fill(&mut self.reader, &mut self.buf, self.hi, &mut self.read_total, self.file)?;
         Ok(())
+    }
+    fn overlap<T: Send>(&mut self, used: usize, work: impl FnOnce(&[u8]) + Send, then: impl FnOnce(&[u8], bool) -> T + Send) -> Result<T, MapError> {
+        // The unused rest goes to the front of the spare buffer (as large as this one), the
+        // input's next bytes after it; `work` meanwhile reads this buffer.
+        let rest = self.lo + used..self.hi;
+        if self.spare.len() != self.buf.len() {
+            self.spare = Vec::new();
+            self.spare.try_reserve_exact(self.buf.len()).map_err(|_| {
+                MapError::Io {
+                    file: self.file.to_path_buf(),
+                    source: std::io::Error::new(std::io::ErrorKind::OutOfMemory, format!("cannot allocate {} bytes to read the file", self.buf.len())),
+                }
+            })?;
+            self.spare.resize(self.buf.len(), 0);
+        }
+        let (buf, spare, reader, read_total, file) = (&self.buf, &mut self.spare, &mut self.reader, &mut self.read_total, self.file);
+        let at_hand = &buf[self.lo..self.hi];
+        let ((), next) = rayon::join(
+            || work(at_hand),
+            || -> Result<(usize, bool, T), MapError> {
+                let kept = rest.len();
+                spare[..kept].copy_from_slice(&buf[rest]);
+                let (hi, eof) = fill(reader, spare, kept, read_total, file)?;
+                Ok((hi, eof, then(&spare[..hi], eof)))
+            },
+        );
+        let (hi, eof, t) = next?;
+        std::mem::swap(&mut self.buf, &mut self.spare);
+        (self.lo, self.hi, self.eof) = (0, hi, eof);
+        Ok(t)
     }
 }
 
@@ -283,34 +340,49 @@ fn decode_window<W: Window>(w: &mut W, total_len: u64, file: &Path, decoding: Rg
     let mut img = Image::new(hd.width, hd.height).map_err(|e| e.with_file(file))?;
     super::pfm::advise_huge_pages(img.data_mut());
     let conv = Conversion::new(decoding);
-    // offsets[k]..offsets[k + 1]: scanline `first + k`'s bytes in the window.
-    let mut offsets = Vec::new();
-    let mut next = 0; // the first scanline not yet decoded
-    while next < n1 {
-        let data = w.bytes();
-        let first = next;
+    // Locate and check the complete scanlines from `first` on in `data` (the window's bytes;
+    // `at_end`: all that is left of the input): their offsets into `offsets` (scanline
+    // `first + k` is `data[offsets[k]..offsets[k + 1]]`), and the first scanline not found.
+    let scan = |data: &[u8], at_end: bool, first: usize, offsets: &mut Vec<usize>| -> Result<usize, MapError> {
         offsets.clear();
         offsets.push(0);
         let mut rest = data;
+        let mut next = first;
         while next < n1 {
             match scan_scanline(&mut rest, n2) {
                 Ok(()) => offsets.push(data.len() - rest.len()),
-                // The scanline goes on past the bytes at hand: decode those before it, read more.
-                Err(e) if e.ran_out && !w.at_end() => break,
+                // The scanline goes on past the bytes at hand: stop before it, read more.
+                Err(e) if e.ran_out && !at_end => break,
                 Err(e) => return Err(err(format!("truncated or corrupt: scanline {} of {n1}: {}", next + 1, e.message))),
             }
             next += 1;
         }
-        let used = *offsets.last().expect("offsets start with 0");
-        if next > first {
-            decode_block(&mut img, &hd, data, &offsets, first, &conv);
-            w.consume(used);
+        Ok(next)
+    };
+    let (mut offsets, mut offsets_after) = (Vec::new(), Vec::new());
+    let mut first = 0; // the first scanline in the window, not yet decoded
+    let mut next = scan(w.bytes(), w.at_end(), first, &mut offsets)?;
+    loop {
+        if next == n1 {
+            decode_block(&mut img, &hd, w.bytes(), &offsets, first, &conv);
+            return Ok(img);
         }
-        if next < n1 {
+        if next == first {
+            // Not one whole scanline at hand: read more (the buffer grows if it is full).
             w.refill()?;
+            next = scan(w.bytes(), w.at_end(), first, &mut offsets)?;
+        } else {
+            // Decode the scanlines at hand while the rest and the bytes after it are read
+            // (into a second buffer) and scanned.
+            let used = *offsets.last().expect("offsets start with 0");
+            let after = {
+                let (img, hd, conv, offsets, offsets_after) = (&mut img, &hd, &conv, &offsets, &mut offsets_after);
+                w.overlap(used, |data| decode_block(img, hd, data, offsets, first, conv), |data, at_end| scan(data, at_end, next, offsets_after))??
+            };
+            std::mem::swap(&mut offsets, &mut offsets_after);
+            (first, next) = (next, after);
         }
     }
-    Ok(img)
 }
 
 /// Decode scanlines `first..first + k` (their bytes `data[offsets[i]..offsets[i + 1]]`, checked
