@@ -187,3 +187,48 @@ fn ggx_fresnel_view_factor_is_exact_and_shrinks_the_view_truncation() {
     let e = exact_shade(&light, &factored, brdf.frame(), pl, pb, n, v).unwrap();
     assert!((lum(&o) - lum(&e)).abs() < 0.02 * peak, "map {} exact {}", lum(&o), lum(&e));
 }
+
+#[test]
+fn a_map_that_misses_the_largest_error_target_does_not_fill_the_budget() {
+    // GGX α = 0.3, F0 = 0.9 on the lat-long probe: the view degrees above 16 keep the largest
+    // error near 4.7 % of the peak whatever the grid (measured at 68, 121 and 191 steps:
+    // docs/glossy.md, "Default accuracy"), so the target (1 % of the peak) is out of reach. The
+    // grid of such a miss is sized for a fraction of its truncation error, not for the target
+    // (which filled the 256 MiB budget: 191 steps, 240 MiB); the map against brute force is as
+    // good as the exact series at the same orders (no grid) at 400
+    // pairs drawn as `shrm_accuracy` draws them, but for the MISS_GRID_FRACTION of the
+    // truncation's largest error the rule lets the grid add.
+    use shlight_glossy::brdf_sh::{map_bytes, MISS_GRID_FRACTION};
+    use shlight_glossy::reference::measurement_pairs;
+    use shlight_glossy::shrm::exact_shade;
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/probes/probulator_grace_latlong.hdr");
+    let map = shlight_maps::load::load_map(&path, None).unwrap();
+    let env = Environment::from_envmap(&map);
+    let brdf = Brdf::parse("ggx:alpha=0.3,f0=0.9").unwrap();
+    let light = project(&map, &ProjectOptions::new(lighting_lmax_for(&brdf).unwrap().max(32))).unwrap();
+    let c = choose_orders(&brdf, DEFAULT_EPSILON, None, None, None, &Spectrum::of(&light), DEFAULT_MAX_BYTES).unwrap();
+    assert!(!c.meets_target, "{c:?}");
+    assert!(map_bytes(c.view_lmax, c.size) <= DEFAULT_MAX_BYTES / 2, "a miss takes {} MiB: {c:?}", map_bytes(c.view_lmax, c.size) >> 20);
+    let co = coefficients(&brdf, c.lmax, c.view_lmax).unwrap();
+    let m = build(&light, &brdf, &co, c.lmax, c.view_lmax, c.size).unwrap();
+    let pairs = measurement_pairs(&brdf, 400);
+    let want: Vec<f64> = brute_force_many(&brdf, &env, &pairs).iter().map(|v| lum(v)).collect();
+    let peak = want.iter().fold(0.0f64, |a, b| a.max(*b));
+    let (mut map_mean, mut map_max, mut exact_mean, mut exact_max) = (0.0, 0.0f64, 0.0, 0.0f64);
+    let mut o = [0.0; 3];
+    for ((n, v), w) in pairs.iter().zip(&want) {
+        m.shade_into(*n, *v, &mut o);
+        let e = lum(&exact_shade(&light, &co, brdf.frame(), c.lmax, c.view_lmax, *n, *v).unwrap()).max(0.0);
+        let (dm, de) = ((lum(&o) - w).abs(), (e - w).abs());
+        map_mean += dm / w.max(RELATIVE_FLOOR * peak);
+        exact_mean += de / w.max(RELATIVE_FLOOR * peak);
+        map_max = map_max.max(dm);
+        exact_max = exact_max.max(de);
+    }
+    let k = pairs.len() as f64;
+    eprintln!("{}: P_L {} P_B {} grid {}: map mean {:.4} max {:.4}; exact series mean {:.4} max {:.4}", brdf.canonical(), c.lmax, c.view_lmax, c.size, map_mean / k, map_max / peak, exact_mean / k, exact_max / peak);
+    // The grid may add MISS_GRID_FRACTION of the truncation's largest error, by design (here
+    // 3.5 % of the peak against the exact series' 3.1 %), and nothing measurable to the mean.
+    assert!(map_mean <= 1.05 * exact_mean, "the grid adds to the mean: {} against {}", map_mean / k, exact_mean / k);
+    assert!(map_max <= (1.0 + MISS_GRID_FRACTION) * exact_max, "the grid adds to the largest error: {} against {} of the peak", map_max / peak, exact_max / peak);
+}
