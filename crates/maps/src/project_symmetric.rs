@@ -52,8 +52,19 @@ const TEX: usize = 4;
 /// f64 lanes per step: `TEX` texels × 3 channels, `[channel][texel]`.
 const LANES: usize = 3 * TEX;
 /// Functions per pass of [`span_dots`]: 4 × 3 accumulator registers = 12 of the 16 AVX2
-/// registers (the rows and the table are memory operands).
+/// registers (the rows and the table are memory operands); 3 where that pads no function
+/// ([`functions_per_pass`]).
 const QB: usize = 4;
+
+/// The functions per pass of [`span_dots`] for `nc` functions: 3 where 3 divides `nc` and 4
+/// does not (lmax 2: 9 functions in 3 passes instead of 12 padded ones), else [`QB`].
+fn functions_per_pass(nc: usize) -> usize {
+    if nc % QB != 0 && nc % 3 == 0 {
+        3
+    } else {
+        QB
+    }
+}
 
 /// One image region with the canonical geometry: texel `(x, b)` of the canonical square is
 /// texel `(x0 + x, y0 + b)` of image `img`, in direction `m · c(x, b)`.
@@ -148,20 +159,21 @@ fn parities(lmax: usize, axis: usize) -> Option<Vec<f64>> {
 }
 
 /// `acc[q][TEX·ch + l] += Σ_c rows[cls[q]][c·LANES + TEX·ch + l] · tab[(c·npad + q)·TEX + l]`
-/// over `chunks` chunks of `TEX` texels, for every function `q < npad` (a multiple of `QB`):
+/// over `chunks` chunks of `TEX` texels, for every function `q < npad` (a multiple of `Q`, the
+/// functions per pass):
 /// function `q` takes the folded row of its parity class `cls[q]` (rows `stride·3` apart).
 /// The table is chunk-major (`[chunk][function][TEX]`) so that filling it from the basis rows
 /// of the texels writes one contiguous block per chunk.
 #[inline(always)]
-fn span_dots_impl<const FMA: bool>(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
+fn span_dots_impl<const FMA: bool, const Q: usize>(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
     let npad = acc.len();
     let tab = &tab[..chunks * npad * TEX];
-    for (blk, acc_blk) in acc.chunks_exact_mut(QB).enumerate() {
-        let mut a = [[0.0f64; LANES]; QB];
-        let rs: [&[f64]; QB] = std::array::from_fn(|qi| &rows[cls[blk * QB + qi] * 3 * stride..][..chunks * LANES]);
+    for (blk, acc_blk) in acc.chunks_exact_mut(Q).enumerate() {
+        let mut a = [[0.0f64; LANES]; Q];
+        let rs: [&[f64]; Q] = std::array::from_fn(|qi| &rows[cls[blk * Q + qi] * 3 * stride..][..chunks * LANES]);
         for c in 0..chunks {
-            let tc = &tab[(c * npad + blk * QB) * TEX..][..QB * TEX];
-            for qi in 0..QB {
+            let tc = &tab[(c * npad + blk * Q) * TEX..][..Q * TEX];
+            for qi in 0..Q {
                 let t = &tc[qi * TEX..(qi + 1) * TEX];
                 let r = &rs[qi][c * LANES..(c + 1) * LANES];
                 for l in 0..LANES {
@@ -181,7 +193,11 @@ fn span_dots_impl<const FMA: bool>(rows: &[f64], cls: &[usize], tab: &[f64], str
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn span_dots_avx2(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
-    span_dots_impl::<true>(rows, cls, tab, stride, chunks, acc)
+    if acc.len() % QB == 0 {
+        span_dots_impl::<true, QB>(rows, cls, tab, stride, chunks, acc)
+    } else {
+        span_dots_impl::<true, 3>(rows, cls, tab, stride, chunks, acc)
+    }
 }
 
 #[inline]
@@ -192,7 +208,11 @@ fn span_dots(fma: bool, rows: &[f64], cls: &[usize], tab: &[f64], stride: usize,
         return unsafe { span_dots_avx2(rows, cls, tab, stride, chunks, acc) };
     }
     let _ = fma;
-    span_dots_impl::<false>(rows, cls, tab, stride, chunks, acc)
+    if acc.len() % QB == 0 {
+        span_dots_impl::<false, QB>(rows, cls, tab, stride, chunks, acc)
+    } else {
+        span_dots_impl::<false, 3>(rows, cls, tab, stride, chunks, acc)
+    }
 }
 
 /// Terms of the disc maps' power series in `ρ = u² + v²` ([`DiscSeries`]).
@@ -505,6 +525,35 @@ fn cube_row(n: usize, b: usize, dirs: &mut [[f64; 3]], wts: &mut [f64]) {
     }
 }
 
+/// The chunk-major table (see [`span_dots`]) of a span: `tab[(c·npad + i)·TEX + l] =
+/// y_i(texel 4c+l) · w(texel 4c+l)` from the basis rows `ybuf` (`[texel][i]`, `nc` a texel) and
+/// the weights `wts` of the span's texels; 0 for the padding functions `nc..npad` and the lanes
+/// past the last texel.
+fn fill_table(ybuf: &[f64], wts: &[f64], nc: usize, npad: usize, tab: &mut [f64]) {
+    let len = wts.len();
+    for (c, t) in tab.chunks_exact_mut(npad * TEX).enumerate() {
+        let j0 = c * TEX;
+        if j0 + TEX <= len {
+            // A full chunk: four basis rows, transposed four values at a time.
+            let y: [&[f64]; TEX] = std::array::from_fn(|l| &ybuf[(j0 + l) * nc..(j0 + l + 1) * nc]);
+            let w: [f64; TEX] = std::array::from_fn(|l| wts[j0 + l]);
+            for (i, ti) in t[..nc * TEX].chunks_exact_mut(TEX).enumerate() {
+                for l in 0..TEX {
+                    ti[l] = y[l][i] * w[l];
+                }
+            }
+        } else {
+            t[..nc * TEX].fill(0.0);
+            for j in j0..len {
+                for i in 0..nc {
+                    t[i * TEX + j - j0] = ybuf[j * nc + i] * wts[j];
+                }
+            }
+        }
+        t[nc * TEX..].fill(0.0);
+    }
+}
+
 /// The four rows of one instance's canonical row pair: `top` and `bot` (`None` for the middle
 /// row of an odd size, its own mirror) are image rows from the instance's first column on.
 struct RowPair<'a> {
@@ -656,7 +705,8 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
     let (eps_x, eps_y) = (parities(lmax, 0)?, parities(lmax, 1)?);
     let layout = map.layout();
     let nc = num_coeffs(lmax);
-    let npad = nc.div_ceil(QB) * QB;
+    let q = functions_per_pass(nc);
+    let npad = nc.div_ceil(q) * q;
     let fma = {
         #[cfg(target_arch = "x86_64")]
         {
@@ -709,14 +759,7 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
                     eval_basis_batch_serial(lmax, &dirs[x0..x1], &mut ybuf[..len * nc]).expect("lmax checked");
                     // Chunk-major table: texel j, function i at ((j / TEX)·npad + i)·TEX + j % TEX;
                     // the texels past `len` of the last chunk and the padding functions are 0.
-                    tab[..chunks * npad * TEX].fill(0.0);
-                    for (j, yj) in ybuf[..len * nc].chunks_exact(nc).enumerate() {
-                        let wj = wts[x0 + j];
-                        let t = &mut tab[(j / TEX) * npad * TEX + j % TEX..];
-                        for i in 0..nc {
-                            t[i * TEX] = yj[i] * wj;
-                        }
-                    }
+                    fill_table(&ybuf[..len * nc], &wts[x0..x1], nc, npad, &mut tab[..chunks * npad * TEX]);
                     // The mirrors of columns x0..x1: n−x1 .. min(n−x0, n/2) reversed (the middle
                     // column of an odd n is its own mirror, counted once, on the right), from
                     // entry `off` of the span on.
