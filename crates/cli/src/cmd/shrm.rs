@@ -87,10 +87,11 @@ struct BuildArgs {
     /// 2·EPSILON/3. View degrees above 16 are not in the estimate: GGX and Beckmann (and
     /// Blinn–Phong in the reflection frame) still miss the largest-error target by that: at the
     /// default 0.03, GGX/Beckmann maps (which factor Schlick's F(N·V) out of the view series)
-    /// meet the 3 % mean at alpha 0.3–0.5, not at 0.1 (2.4–7.3 %), and their largest error is
-    /// 3.7–31 % of the peak on the lat-long Grace probe and 25–80 % on probes with small bright
-    /// sources, at grazing views (measured: docs/glossy.md, "Default accuracy"; the build then
-    /// warns).
+    /// meet the 3 % mean at alpha 0.3–0.5, not always at 0.1 (2.6–4.3 %), and their largest
+    /// error is 3.7–11 % of the peak on the lat-long Grace probe and 25–80 % on probes with
+    /// small bright sources, at grazing views, where no view degree a map can store brings it
+    /// to 1 % (measured: docs/glossy.md, "Default accuracy" and "Largest error against view
+    /// degree"; the build then warns).
     #[arg(long, default_value_t = shlight_glossy::brdf_sh::DEFAULT_EPSILON)]
     epsilon: f64,
     /// Storage budget of an automatically chosen map, in MiB (when ε cannot be met within it,
