@@ -549,13 +549,14 @@ fn exr_fast_path_equals_the_exr_crate_bit_for_bit() {
     for compression in [Compression::Uncompressed, Compression::ZIP1, Compression::ZIP16] {
         for (name, chans) in &layouts {
             for half in [false, true] {
-                for wild in [false, true] {
+                // 37 wide (odd), 45 high (not a multiple of 16: the last ZIP chunk has 13 lines);
+                // 701×20: a ZIP chunk wider than a worker's band, read into its own rows.
+                for (wild, (w, h)) in [(false, (37, 45)), (true, (37, 45)), (false, (701, 20)), (true, (701, 20))] {
                     let chans: Vec<ExrChannel> = chans.iter().map(|&(n, h)| (n, if *name == "mixed" { h } else { half })).collect();
-                    // 37 wide (odd), 45 high (not a multiple of 16: the last ZIP chunk has 13 lines).
                     let origin = if wild { (-3, 7) } else { (0, 0) };
-                    let (b, want) = exr_test_file(37, 45, origin, &chans, compression, wild);
-                    let tag = format!("{compression:?} {name} half={half} wild={wild}");
-                    let raw_bytes: usize = 37 * 45 * chans.iter().map(|c| if c.1 { 2 } else { 4 }).sum::<usize>();
+                    let (b, want) = exr_test_file(w, h, origin, &chans, compression, wild);
+                    let tag = format!("{compression:?} {name} half={half} wild={wild} {w}x{h}");
+                    let raw_bytes: usize = w * h * chans.iter().map(|c| if c.1 { 2 } else { 4 }).sum::<usize>();
                     if compression != Compression::Uncompressed && !wild && b.len() < raw_bytes * 3 / 4 {
                         compressed_checked += 1; // the chunks were inflated, not stored raw
                     }
@@ -563,7 +564,7 @@ fn exr_fast_path_equals_the_exr_crate_bit_for_bit() {
                     let reference = exr_io::decode_exr_crate(&b, p);
                     let fast = exr_io::decode_fast_path(&b).unwrap_or_else(|why| panic!("{tag}: the fast path declined: {why}"));
                     assert_same_decoding(&bits_of(&Ok(fast.clone())), &bits_of(&reference), &tag);
-                    let written = Ok((37, 45, fast.1, want.iter().map(|v| v.to_bits()).collect()));
+                    let written = Ok((w, h, fast.1, want.iter().map(|v| v.to_bits()).collect()));
                     assert_same_decoding(&bits_of(&Ok(fast.clone())), &written, &format!("{tag}: against the samples written"));
                     assert_eq!(fast.1, all_valid(&want), "{tag}");
                     assert_eq!(fast.1, !wild, "{tag}");
@@ -577,7 +578,7 @@ fn exr_fast_path_equals_the_exr_crate_bit_for_bit() {
             }
         }
     }
-    assert!(compressed_checked >= 12, "only {compressed_checked} ZIP files compressed");
+    assert!(compressed_checked >= 24, "only {compressed_checked} ZIP files compressed");
 }
 
 /// The offset table of a scan-line file written by the `exr` crate (`n` entries, right before
@@ -628,10 +629,17 @@ fn exr_join(head: &[u8], chunks: &[(i32, Vec<u8>)], order: &[usize], table: impl
 
 #[test]
 fn exr_fast_path_declines_odd_files_and_the_exr_crate_decides() {
-    // ZIP (16 lines) 37×45: 3 chunks; uncompressed: 45.
+    // 37 wide: a worker's band holds all chunks; 701: one ZIP chunk, read into its own rows.
+    for w in [37, 701] {
+        exr_odd_files(w);
+    }
+}
+
+fn exr_odd_files(w: usize) {
+    // ZIP (16 lines) w×45: 3 chunks; uncompressed: 45.
     let rgb: &[ExrChannel] = &[("R", false), ("G", false), ("B", false)];
-    let (zip, _) = exr_test_file(37, 45, (0, 0), rgb, Compression::ZIP16, false);
-    let (none, _) = exr_test_file(37, 45, (0, 0), rgb, Compression::Uncompressed, false);
+    let (zip, _) = exr_test_file(w, 45, (0, 0), rgb, Compression::ZIP16, false);
+    let (none, _) = exr_test_file(w, 45, (0, 0), rgb, Compression::Uncompressed, false);
     let p = Path::new("odd.exr");
     let original = bits_of(&exr_io::decode_exr_crate(&zip, p));
     assert!(original.is_ok());
@@ -641,7 +649,7 @@ fn exr_fast_path_declines_odd_files_and_the_exr_crate_decides() {
     // Put back together unchanged: the fast path takes it.
     let rejoined = exr_io::decode_fast_path(&exr_join(&head, &chunks, &[0, 1, 2], same, keep)).expect("the fast path takes the file put back together");
     assert_same_decoding(&bits_of(&Ok(rejoined)), &original, "put back together");
-    let raw_len = |i: usize| 37 * 12 * if i == 2 { 13 } else { 16 };
+    let raw_len = |i: usize| w * 12 * if i == 2 { 13 } else { 16 };
     let mut deflate = libdeflater::Compressor::new(libdeflater::CompressionLvl::default());
     let mut zlib = |data: &[u8]| {
         let mut out = vec![0u8; deflate.zlib_compress_bound(data.len())];
@@ -679,6 +687,7 @@ fn exr_fast_path_declines_odd_files_and_the_exr_crate_decides() {
         ("uncompressed truncated", none[..none.len() - 7].to_vec(), false),
     ];
     for (what, b, fast_takes) in cases {
+        let what = &format!("{what} (width {w})");
         let fast = exr_io::decode_fast_path(&b);
         assert_eq!(fast.is_ok(), fast_takes, "{what}: {:?}", fast.as_ref().err());
         let reference = bits_of(&exr_io::decode_exr_crate(&b, p));
@@ -692,10 +701,10 @@ fn exr_fast_path_declines_odd_files_and_the_exr_crate_decides() {
         if let Err(e) = &got {
             assert!(e.starts_with("odd.exr: "), "{what}: {e}");
         }
-        if what == "reversed storage" || what == "table swapped" {
+        if what.starts_with("reversed storage") || what.starts_with("table swapped") {
             assert!(got.as_ref().ok().map(|g| &g.3) == original.as_ref().ok().map(|o| &o.3), "{what}: not the original image");
         }
-        if what.starts_with("table repeated") || what == "lines missing" {
+        if what.starts_with("table repeated") || what.starts_with("lines missing") {
             assert!(got.as_ref().is_err_and(|e| e.contains("in no chunk")), "{what}: {:?}", got.as_ref().err());
         }
     }

@@ -204,7 +204,7 @@ fn chunk_ends(plan: &Plan, offsets: &[u64]) -> Result<Vec<u64>, GiveUp> {
 
 /// Raw bytes of the rows a worker decodes at once (a band of whole chunks): big enough that
 /// per-band costs (a seek, a read call) vanish, small enough for the caches.
-const BAND_BYTES: usize = 512 << 10;
+const BAND_BYTES: usize = 128 << 10;
 
 fn decode_chunks<R: Read + Seek + Send>(
     plan: &Plan,
@@ -240,7 +240,7 @@ fn decode_chunks<R: Read + Seek + Send>(
 struct Worker<R> {
     reader: Option<R>,
     inflater: Option<libdeflater::Decompressor>,
-    /// File bytes of the chunks being decoded.
+    /// File bytes of the chunks being decoded (when they are not read into their own rows).
     file: Vec<u8>,
     /// One chunk inflated.
     raw: Vec<u8>,
@@ -250,16 +250,94 @@ struct Worker<R> {
     floats: Vec<f32>,
 }
 
+/// The bytes of a float slice, to read file data into it.
+fn as_bytes_mut(v: &mut [f32]) -> &mut [u8] {
+    // SAFETY: u8 has alignment 1 and every byte pattern is a valid f32, so the f32 slice's memory
+    // may be written and read as bytes; the length is the slice's size in bytes.
+    unsafe { std::slice::from_raw_parts_mut(v.as_mut_ptr().cast::<u8>(), std::mem::size_of_val(v)) }
+}
+
+/// Chunk `k`'s header, from its first bytes (`len` of them: where it can end at most): its
+/// declared size `n`, checked against the chunk's room, and its raw size.
+fn chunk_header(plan: &Plan, k: usize, bytes: &[u8]) -> Result<(usize, usize), GiveUp> {
+    if bytes.len() < 8 {
+        return give_up(format!("chunk {k}: {} bytes before the next chunk, less than a chunk header", bytes.len()));
+    }
+    let le_i32 = |b: &[u8]| i32::from_le_bytes(b.try_into().expect("4 bytes"));
+    let (y, n) = (le_i32(&bytes[0..4]), le_i32(&bytes[4..8]));
+    let want_y = plan.first_y + (k * plan.lines_per_chunk) as i64;
+    if i64::from(y) != want_y {
+        return give_up(format!("chunk {k} holds line {y}, its place in the offset table line {want_y}"));
+    }
+    let lines = plan.lines_in_chunk(k);
+    let raw_len = lines * plan.width * plan.bytes_per_pixel;
+    let n = usize::try_from(n).map_err(|_| GiveUp(format!("chunk {k}: negative size {n}")))?;
+    if n > plan.max_chunk_bytes() || 8 + n > bytes.len() {
+        return give_up(format!("chunk {k}: size {n} past the chunk's room of {}", bytes.len() - 8));
+    }
+    if n != raw_len && !plan.zip {
+        return give_up(format!("chunk {k}: {n} bytes, an uncompressed chunk of {lines} lines has {raw_len}"));
+    }
+    Ok((n, raw_len))
+}
+
+/// Inflate a ZIP chunk's data into `raw` (exactly its raw size) and undo the predictor.
+fn inflate(inflater: &mut Option<libdeflater::Decompressor>, k: usize, data: &[u8], raw: &mut [u8]) -> Result<(), GiveUp> {
+    // libdeflate checks the zlib header and Adler-32 (as the `exr` crate's zune-inflate does).
+    match inflater.get_or_insert_with(libdeflater::Decompressor::new).zlib_decompress(data, raw) {
+        Ok(got) if got == raw.len() => {}
+        Ok(got) => return give_up(format!("chunk {k}: inflates to {got} bytes, not {}", raw.len())),
+        Err(e) => return give_up(format!("chunk {k}: inflate: {e:?} (its raw size {})", raw.len())),
+    }
+    undo_predictor(raw);
+    Ok(())
+}
+
+/// Raw bytes stored as they are (line after line) into their rows; whether all are valid.
+fn convert_plain(plan: &Plan, data: &[u8], out: &mut [f32], halves: &mut Vec<u16>, floats: &mut Vec<f32>) -> bool {
+    let line_bytes = plan.width * plan.bytes_per_pixel;
+    let mut valid = true;
+    for (src, row) in data.chunks_exact(line_bytes).zip(out.chunks_exact_mut(3 * plan.width)) {
+        convert_line(plan, src, row, halves, floats);
+        valid &= crate::sanitize::all_valid(row);
+    }
+    valid
+}
+
+/// An inflated chunk (predictor undone, the two byte halves still apart) into its rows.
+fn convert_split(plan: &Plan, raw: &[u8], out: &mut [f32], line: &mut Vec<u8>, halves: &mut Vec<u16>, floats: &mut Vec<f32>) -> bool {
+    // The raw size is even (samples have 2 or 4 bytes), so the halves have the same length and
+    // a line's bytes are the same stretch of both halves.
+    let (lo, hi) = raw.split_at(raw.len() / 2);
+    let line_bytes = plan.width * plan.bytes_per_pixel;
+    line.resize(line_bytes, 0);
+    let half_line = line_bytes / 2;
+    let mut valid = true;
+    for (t, row) in out.chunks_exact_mut(3 * plan.width).enumerate() {
+        let span = t * half_line..(t + 1) * half_line;
+        interleave(&lo[span.clone()], &hi[span], line);
+        convert_line(plan, line, row, halves, floats);
+        valid &= crate::sanitize::all_valid(row);
+    }
+    valid
+}
+
 impl<R: Read + Seek> Worker<R> {
-    fn read_at(&mut self, open: &impl Fn() -> std::io::Result<R>, at: u64, len: usize) -> Result<(), GiveUp> {
+    /// Read `len` bytes at `at` into `self.file`, or into `into` when given.
+    fn read_at(&mut self, open: &impl Fn() -> std::io::Result<R>, at: u64, len: usize, into: Option<&mut [u8]>) -> Result<(), GiveUp> {
         let io = |e: std::io::Error| GiveUp(format!("I/O: {e}"));
         if self.reader.is_none() {
             self.reader = Some(open().map_err(io)?);
         }
         let r = self.reader.as_mut().expect("opened");
-        self.file.resize(len, 0);
         r.seek(SeekFrom::Start(at)).map_err(io)?;
-        r.read_exact(&mut self.file[..len]).map_err(io)
+        match into {
+            Some(buf) => r.read_exact(&mut buf[..len]).map_err(io),
+            None => {
+                self.file.resize(len, 0);
+                r.read_exact(&mut self.file[..len]).map_err(io)
+            }
+        }
     }
 
     /// Decode the chunks `ks` (consecutive, in table order) into `rows`, their image rows.
@@ -273,81 +351,50 @@ impl<R: Read + Seek> Worker<R> {
         rows: &mut [f32],
     ) -> Result<bool, GiveUp> {
         let row_floats = 3 * plan.width;
+        if ks.len() == 1 && plan.zip && ends[ks.start] - offsets[ks.start] <= std::mem::size_of_val(rows) as u64 {
+            // A band of one ZIP chunk (ZIP's 16 lines, wide images) whose bytes fit in its own
+            // rows: read there, inflated from there into `raw`, then written over (no file buffer).
+            let k = ks.start;
+            let len = (ends[k] - offsets[k]) as usize;
+            self.read_at(open, offsets[k], len, Some(as_bytes_mut(rows)))?;
+            let (n, raw_len) = chunk_header(plan, k, &as_bytes_mut(rows)[..len])?;
+            self.raw.resize(raw_len, 0);
+            let data = &as_bytes_mut(rows)[8..8 + n];
+            if n == raw_len {
+                self.raw.copy_from_slice(data);
+                return Ok(convert_plain(plan, &self.raw, rows, &mut self.halves, &mut self.floats));
+            }
+            inflate(&mut self.inflater, k, data, &mut self.raw)?;
+            return Ok(convert_split(plan, &self.raw, rows, &mut self.line, &mut self.halves, &mut self.floats));
+        }
         let mut valid = true;
         // Chunks stored one after the other (increasing line order) are read in one call.
         let contiguous = ks.clone().skip(1).all(|k| offsets[k] == ends[k - 1]);
         if contiguous {
             let (start, end) = (offsets[ks.start], ends[ks.end - 1]);
-            self.read_at(open, start, (end - start) as usize)?;
+            self.read_at(open, start, (end - start) as usize, None)?;
         }
         for k in ks.clone() {
             let (at, len) = if contiguous {
                 ((offsets[k] - offsets[ks.start]) as usize, (ends[k] - offsets[k]) as usize)
             } else {
-                self.read_at(open, offsets[k], (ends[k] - offsets[k]) as usize)?;
+                self.read_at(open, offsets[k], (ends[k] - offsets[k]) as usize, None)?;
                 (0, (ends[k] - offsets[k]) as usize)
             };
             let first_row = (k - ks.start) * plan.lines_per_chunk;
             let lines = plan.lines_in_chunk(k);
             let out = &mut rows[first_row * row_floats..(first_row + lines) * row_floats];
-            valid &= self.decode_chunk(plan, k, at, len, out)?;
-        }
-        Ok(valid)
-    }
-
-    /// Decode chunk `k`, whose bytes are `self.file[at..at + len]` (at least: `len` is where it
-    /// can end at most), into its rows `out`.
-    fn decode_chunk(&mut self, plan: &Plan, k: usize, at: usize, len: usize, out: &mut [f32]) -> Result<bool, GiveUp> {
-        if len < 8 {
-            return give_up(format!("chunk {k}: {len} bytes before the next chunk, less than a chunk header"));
-        }
-        let bytes = &self.file[at..at + len];
-        let le_i32 = |b: &[u8]| i32::from_le_bytes(b.try_into().expect("4 bytes"));
-        let (y, n) = (le_i32(&bytes[0..4]), le_i32(&bytes[4..8]));
-        let want_y = plan.first_y + (k * plan.lines_per_chunk) as i64;
-        if i64::from(y) != want_y {
-            return give_up(format!("chunk {k} holds line {y}, its place in the offset table line {want_y}"));
-        }
-        let lines = plan.lines_in_chunk(k);
-        let raw_len = lines * plan.width * plan.bytes_per_pixel;
-        let n = usize::try_from(n).map_err(|_| GiveUp(format!("chunk {k}: negative size {n}")))?;
-        if n > plan.max_chunk_bytes() || 8 + n > len {
-            return give_up(format!("chunk {k}: size {n} past the chunk's room of {}", len - 8));
-        }
-        let data = &bytes[8..8 + n];
-        let line_bytes = plan.width * plan.bytes_per_pixel;
-        let row_floats = 3 * plan.width;
-        let mut valid = true;
-        if n == raw_len {
-            // Stored raw (always for NONE; for ZIP when compressing did not make it smaller).
-            for (t, row) in out.chunks_exact_mut(row_floats).enumerate() {
-                let src = &data[t * line_bytes..(t + 1) * line_bytes];
-                convert_line(plan, src, row, &mut self.halves, &mut self.floats);
-                valid &= crate::sanitize::all_valid(row);
-            }
-            return Ok(valid);
-        }
-        if !plan.zip {
-            return give_up(format!("chunk {k}: {n} bytes, an uncompressed chunk of {lines} lines has {raw_len}"));
-        }
-        self.raw.resize(raw_len, 0);
-        // libdeflate checks the zlib header and Adler-32 (as the `exr` crate's zune-inflate does).
-        match self.inflater.get_or_insert_with(libdeflater::Decompressor::new).zlib_decompress(data, &mut self.raw[..raw_len]) {
-            Ok(got) if got == raw_len => {}
-            Ok(got) => return give_up(format!("chunk {k}: inflates to {got} bytes, not {raw_len}")),
-            Err(e) => return give_up(format!("chunk {k}: inflate: {e:?} (its raw size {raw_len})")),
-        }
-        undo_predictor(&mut self.raw[..raw_len]);
-        // raw_len is even (samples have 2 or 4 bytes), so the halves have the same length and
-        // a line's bytes are the same stretch of both halves.
-        let (lo, hi) = self.raw[..raw_len].split_at(raw_len / 2);
-        self.line.resize(line_bytes, 0);
-        let half_line = line_bytes / 2;
-        for (t, row) in out.chunks_exact_mut(row_floats).enumerate() {
-            let span = t * half_line..(t + 1) * half_line;
-            interleave(&lo[span.clone()], &hi[span], &mut self.line);
-            convert_line(plan, &self.line, row, &mut self.halves, &mut self.floats);
-            valid &= crate::sanitize::all_valid(row);
+            let bytes = &self.file[at..at + len];
+            let (n, raw_len) = chunk_header(plan, k, bytes)?;
+            let data = &bytes[8..8 + n];
+            valid &= if n == raw_len {
+                // Stored raw (always for NONE; for ZIP when compressing did not make it smaller).
+                convert_plain(plan, data, out, &mut self.halves, &mut self.floats)
+            } else {
+                self.raw.resize(raw_len, 0);
+                inflate(&mut self.inflater, k, data, &mut self.raw)?;
+                convert_split(plan, &self.raw, out, &mut self.line, &mut self.halves, &mut self.floats)
+            };
         }
         Ok(valid)
     }
@@ -373,30 +420,33 @@ fn convert_line(plan: &Plan, src: &[u8], row: &mut [f32], halves: &mut Vec<u16>,
         if ch.target == Target::Skip {
             continue;
         }
-        let values: &[f32] = if ch.half {
+        if ch.half {
             halves.clear();
             halves.extend(bytes.chunks_exact(2).map(|b| u16::from_le_bytes([b[0], b[1]])));
             floats.resize(w, 0.0);
             half::slice::HalfBitsSliceExt::reinterpret_cast::<half::f16>(halves.as_slice()).convert_to_f32_slice(&mut floats[..w]);
-            &floats[..w]
+            scatter(row, floats[..w].iter().copied(), ch.target);
         } else {
-            floats.clear();
-            floats.extend(bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])));
-            &floats[..w]
-        };
-        match ch.target {
-            Target::Component(c) => {
-                for (px, &v) in row.chunks_exact_mut(3).zip(values) {
-                    px[c] = v;
-                }
-            }
-            Target::Grey => {
-                for (px, &v) in row.chunks_exact_mut(3).zip(values) {
-                    px.fill(v);
-                }
-            }
-            Target::Skip => {}
+            scatter(row, bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])), ch.target);
         }
+    }
+}
+
+/// One channel's values of a line into its place in the RGB row.
+#[inline(always)]
+fn scatter(row: &mut [f32], values: impl Iterator<Item = f32>, target: Target) {
+    match target {
+        Target::Component(c) => {
+            for (px, v) in row.chunks_exact_mut(3).zip(values) {
+                px[c] = v;
+            }
+        }
+        Target::Grey => {
+            for (px, v) in row.chunks_exact_mut(3).zip(values) {
+                px.fill(v);
+            }
+        }
+        Target::Skip => {}
     }
 }
 
