@@ -602,7 +602,7 @@ pub fn view_factor_moments(c: &BrdfCoeffs) -> Vec<[f64; 3]> {
     out
 }
 
-/// The highest lighting order [`lighting_lmax_for`] asks for: 96 (Phong s = 256 asks for 69;
+/// The highest lighting order [`lighting_lmax_for`] asks for: 96 (Phong s = 256 asks for 64;
 /// the microfacet models' slowly decaying gains would otherwise ask for the 160 of
 /// [`MAX_LIGHT_LMAX`]: GGX α = 0.1 still has 4·10⁻³ of band 0 at l = 96). 64 until the view
 /// convergence study of issue 14 (docs/glossy.md, "Largest error against view degree"): at 64,
