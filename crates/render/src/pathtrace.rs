@@ -596,7 +596,9 @@ fn trace(
             let (mut gpc, mut lrgb): (Vec<f64>, Vec<[f64; 3]>) = (Vec::new(), Vec::new());
             // MIS: the light sample of every path at the current depth, and the environment
             // density of every escaped continuation, each in one batch.
-            let (mut light_uniforms, mut light_samples, mut esc_pl): (Vec<(f64, f64)>, Vec<([f32; 3], f64)>, Vec<f64>) = (Vec::new(), Vec::new(), Vec::new());
+            let mut light_uniforms: Vec<(f64, f64)> = Vec::new();
+            let mut light_samples: Vec<([f32; 3], f64)> = Vec::new();
+            let mut esc_pl: Vec<f64> = Vec::new();
             let mut nrays = 0u64;
             for depth in 0..=o.bounces {
                 if paths.is_empty() {
