@@ -29,7 +29,7 @@ resampled with replacement, independently) gives the 16th-84th percentile band o
 ratio and of the efficiency ratio; "time vs Mitsuba" is the median of the per-seed time ratios
 (runs of one seed ran next to each other).
 
-A scene check comes first: the mean of the K-run average over the interior pixels of each
+Before the table, a scene check: the mean of the K-run average over the interior pixels of each
 renderer, which must agree to within a few percent (a wrong environment orientation changes it by
 tens of percent), and Mitsuba's with its envmap not turned by the half turn about +y that maps
 its lat-long convention onto shlight's, printed so the orientation can be seen to be the right one.
