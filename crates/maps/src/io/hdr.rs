@@ -51,10 +51,11 @@ pub const STREAM_BUFFER_BYTES: usize = 1 << 19;
 /// Decode an RGBE file from `reader` (read from its start) through two buffers of
 /// `buffer_bytes` (the scanlines in one decoded in parallel while the next is read and its
 /// scanlines located; grown only when one header or scanline does not fit), with the same
-/// results and the same errors as [`decode_with`] on the same bytes. `file_len` is the file's length, which the header's size is checked against
-/// before the image is allocated (as [`decode_with`] checks the bytes it is given); `file` names
-/// the file in errors. A reader that yields more than [`crate::limits::MAX_IMAGE_FILE_BYTES`]
-/// (a file that grows while it is read) is refused.
+/// results and the same errors as [`decode_with`] on the same bytes. `file_len` is the file's
+/// length, which the header's size is checked against before the image is allocated (as
+/// [`decode_with`] checks the bytes it is given); `file` names the file in errors. A reader that
+/// yields more than [`crate::limits::MAX_IMAGE_FILE_BYTES`] (a file that grows while it is
+/// read) is refused.
 pub fn read_stream<R: Read + Send>(reader: R, file_len: u64, file: &Path, decoding: RgbeDecoding, buffer_bytes: usize) -> Result<Image, MapError> {
     let mut w = ReaderWindow {
         reader,
@@ -136,6 +137,17 @@ struct ReaderWindow<'a, R> {
     file: &'a Path,
 }
 
+/// A buffer of `size` zero bytes, or the error that it cannot be allocated.
+fn zeroed_buffer(size: usize, file: &Path) -> Result<Vec<u8>, MapError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(size).map_err(|_| MapError::Io {
+        file: file.to_path_buf(),
+        source: std::io::Error::new(std::io::ErrorKind::OutOfMemory, format!("cannot allocate {size} bytes to read the file")),
+    })?;
+    v.resize(size, 0);
+    Ok(v)
+}
+
 /// Read from `reader` into `buf[hi..]` until it is full or the input ends; returns the new `hi`
 /// and whether the input ended. `read_total` counts the bytes read, refused past the image file
 /// cap (a file that grows while it is read).
@@ -176,19 +188,15 @@ impl<R: Read + Send> Window for ReaderWindow<'_, R> {
         self.lo += n;
     }
     fn refill(&mut self) -> Result<(), MapError> {
-        use std::io::{Error, ErrorKind};
-        let io_err = |source| MapError::Io { file: self.file.to_path_buf(), source };
         // Keep the unconsumed bytes (a partial header or scanline) at the front.
         self.buf.copy_within(self.lo..self.hi, 0);
         self.hi -= self.lo;
         self.lo = 0;
         if self.hi == self.buf.len() {
             // Full of one unfinished header or scanline (or the first fill): grow.
-            let size = (2 * self.buf.len()).max(self.first_size);
-            self.buf
-                .try_reserve_exact(size - self.buf.len())
-                .map_err(|_| io_err(Error::new(ErrorKind::OutOfMemory, format!("cannot allocate {size} bytes to read the file"))))?;
-            self.buf.resize(size, 0);
+            let mut bigger = zeroed_buffer((2 * self.buf.len()).max(self.first_size), self.file)?;
+            bigger[..self.hi].copy_from_slice(&self.buf[..self.hi]);
+            self.buf = bigger;
         }
         (self.hi, self.eof) = fill(&mut self.reader, &mut self.buf, self.hi, &mut self.read_total, self.file)?;
         Ok(())
@@ -198,14 +206,8 @@ impl<R: Read + Send> Window for ReaderWindow<'_, R> {
         // input's next bytes after it; `work` meanwhile reads this buffer.
         let rest = self.lo + used..self.hi;
         if self.spare.len() != self.buf.len() {
-            self.spare = Vec::new();
-            self.spare.try_reserve_exact(self.buf.len()).map_err(|_| {
-                MapError::Io {
-                    file: self.file.to_path_buf(),
-                    source: std::io::Error::new(std::io::ErrorKind::OutOfMemory, format!("cannot allocate {} bytes to read the file", self.buf.len())),
-                }
-            })?;
-            self.spare.resize(self.buf.len(), 0);
+            self.spare = Vec::new(); // freed before its successor is allocated
+            self.spare = zeroed_buffer(self.buf.len(), self.file)?;
         }
         let (buf, spare, reader, read_total, file) = (&self.buf, &mut self.spare, &mut self.reader, &mut self.read_total, self.file);
         let at_hand = &buf[self.lo..self.hi];
