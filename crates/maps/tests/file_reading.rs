@@ -592,6 +592,15 @@ fn exr_table(b: &[u8], n: usize) -> usize {
         .expect("offset table")
 }
 
+/// The data window's last line (box2i: xmin, ymin, xmax, ymax) set to `ymax`.
+fn exr_with_ymax(b: &[u8], ymax: i32) -> Vec<u8> {
+    let key = b"dataWindow\0box2i\0";
+    let k = b.windows(key.len()).position(|m| m == key).unwrap() + key.len() + 4;
+    let mut out = b.to_vec();
+    out[k + 12..k + 16].copy_from_slice(&ymax.to_le_bytes());
+    out
+}
+
 /// The file taken apart: the bytes before the offset table, and each chunk's line and data.
 fn exr_split(b: &[u8], n: usize) -> (Vec<u8>, Vec<(i32, Vec<u8>)>) {
     let t = exr_table(b, n);
@@ -684,6 +693,8 @@ fn exr_odd_files(w: usize) {
         ("deflate data corrupt", exr_join(&head, &flipped, &[0, 1, 2], same, keep), false),
         ("lines missing", exr_join(&head, &missing_line, &[0, 1, 2], same, keep), false),
         ("truncated in a chunk", zip[..zip.len() - 40].to_vec(), false),
+        // A data window of 2^30 lines: refused before the offset table is allocated.
+        ("huge data window", exr_with_ymax(&zip, 1 << 30), false),
         ("uncompressed truncated", none[..none.len() - 7].to_vec(), false),
     ];
     for (what, b, fast_takes) in cases {

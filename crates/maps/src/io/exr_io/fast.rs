@@ -144,6 +144,12 @@ fn plan(meta: &MetaData, table_start: u64, file_len: u64) -> Result<Plan, GiveUp
     if width == 0 || height == 0 || bytes_per_pixel != h.channels.bytes_per_pixel || h.chunk_count != height.div_ceil(lines_per_chunk) {
         return give_up("sizes disagree");
     }
+    // Before anything is allocated (the readers run `check_headers` first; `decode_fast_path`
+    // does not): the image within the cap, the offset table within the file.
+    crate::limits::check_image_size(width, height).map_err(|e| GiveUp(e.to_string()))?;
+    if table_start + 8 * h.chunk_count as u64 > file_len {
+        return give_up("the offset table runs past the end of the file");
+    }
     Ok(Plan {
         width,
         height,
