@@ -365,13 +365,133 @@ fn last_member(w: usize, i: usize) -> Option<usize> {
     Some(j)
 }
 
-/// The exact solid angle of (texel ∩ disc) of a disc layout.
+/// The exact solid angle of (texel ∩ disc) of a disc layout, for the texels the rim cuts.
 fn disc_area(layout: Layout, w: usize, i: usize, j: usize) -> f64 {
     if layout == Layout::Angular {
-        crate::solid_angle::angular_texel(w, i, j)
+        let (u0, u1, v0, v1) = crate::solid_angle::disc_texel_rect(w, i, j);
+        angular_cut_area(u0, u1, v0, v1)
     } else {
         crate::solid_angle::mirrorball_texel(w, i, j)
     }
+}
+
+/// `solid_angle::angular_rect` (the solid angle of `[u0,u1]×[v0,v1] ∩ disc` of an angular map)
+/// for a rectangle the rim cuts, without its sines and cosines. The same ray integral
+/// `∫∫ π sin(πr)/r dA = ∫ dφ [H(r_out) − H(r_in)]`, `H = 1 − cos(π min(r, 1))`, split at the same
+/// break points (corners, the circle's crossings of the edges) with 8 Gauss–Legendre nodes a
+/// piece, but the rays are parametrized by `s = tan(φ − φ_c)` about the centre's direction `c`
+/// (`dφ = ds/(1 + s²)`): the ray of `s` runs along `p(s) = c + s·c⊥`, `|p|² = |c|²(1 + s²)`, a
+/// point `P` has `s = (P·c⊥)/(P·c)`, the slab test gives `t_in, t_out` along `p`, and
+/// `H = 1 − cos(ρ)` of `ρ = r² = t²|p|²` from [`DiscSeries`]: no `atan2`, `sin_cos` or `cos`.
+/// Tested equal to `angular_rect` on every rim texel of several sizes.
+fn angular_cut_area(u0: f64, u1: f64, v0: f64, v1: f64) -> f64 {
+    let near = |a: f64, b: f64| if a > 0.0 { a } else if b < 0.0 { -b } else { 0.0 };
+    let (nu, nv) = (near(u0, u1), near(v0, v1));
+    let (fu, fv) = (u0.abs().max(u1.abs()), v0.abs().max(v1.abs()));
+    if nu * nu + nv * nv >= 1.0 {
+        return 0.0;
+    }
+    if fu * fu + fv * fv <= 1.0 {
+        return crate::solid_angle::angular_rect(u0, u1, v0, v1);
+    }
+    // One quadrant at a time (as `angular_rect`): each piece spans less than π/2.
+    if u0 < 0.0 && u1 > 0.0 {
+        return angular_cut_area(u0, 0.0, v0, v1) + angular_cut_area(0.0, u1, v0, v1);
+    }
+    if v0 < 0.0 && v1 > 0.0 {
+        return angular_cut_area(u0, u1, v0, 0.0) + angular_cut_area(u0, u1, 0.0, v1);
+    }
+    #[allow(clippy::excessive_precision)]
+    const GL8: [(f64, f64); 4] = [
+        (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+        (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+        (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
+        (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
+    ];
+    let cos = &DiscSeries::get().cos;
+    // H(r_out) − H(r_in) = cos(ρ_in) − cos(ρ_out) (series in ρ = r², ρ ≤ 1) as the divided
+    // difference `(a − b) Q`, `Q = (cos(a) − cos(b))/(a − b)` by Horner's scheme for both ends,
+    // `Q_k = a Q_(k+1) + P_(k+1)(b)` (`P` the partial Horner sums at `b`): no cancellation of
+    // the two values near 2 where the rays leave the disc.
+    let dh = |a: f64, b: f64| {
+        let (mut pb, mut q) = (0.0f64, 0.0f64);
+        for &ck in cos.iter().rev() {
+            q = q * a + pb;
+            pb = pb * b + ck;
+        }
+        (a - b) * q
+    };
+    let c = [0.5 * (u0 + u1), 0.5 * (v0 + v1)];
+    let e = [-c[1], c[0]];
+    let cc = c[0] * c[0] + c[1] * c[1];
+    let tan_of = |u: f64, v: f64| (u * e[0] + v * e[1]) / (u * c[0] + v * c[1]);
+    let mut cuts = [0.0f64; 12];
+    let mut k = 0;
+    for (u, v) in [(u0, v0), (u1, v0), (u0, v1), (u1, v1)] {
+        cuts[k] = tan_of(u, v);
+        k += 1;
+    }
+    for u in [u0, u1] {
+        if u.abs() < 1.0 {
+            let v = (1.0 - u * u).sqrt();
+            for vv in [v, -v] {
+                if vv >= v0 && vv <= v1 {
+                    cuts[k] = tan_of(u, vv);
+                    k += 1;
+                }
+            }
+        }
+    }
+    for v in [v0, v1] {
+        if v.abs() < 1.0 {
+            let u = (1.0 - v * v).sqrt();
+            for uu in [u, -u] {
+                if uu >= u0 && uu <= u1 {
+                    cuts[k] = tan_of(uu, v);
+                    k += 1;
+                }
+            }
+        }
+    }
+    let cuts = &mut cuts[..k];
+    cuts.sort_by(f64::total_cmp);
+    let mut total = 0.0;
+    for seg in cuts.windows(2) {
+        let (a, b) = (seg[0], seg[1]);
+        if b - a < 1e-15 {
+            continue;
+        }
+        let (m, half) = (0.5 * (a + b), 0.5 * (b - a));
+        let mut sum = 0.0;
+        for (x, wt) in GL8.iter().flat_map(|&(x, w)| [(-x, w), (x, w)]) {
+            let s = m + half * x;
+            let p = [c[0] + s * e[0], c[1] + s * e[1]];
+            let p2 = cc * (1.0 + s * s);
+            // Slab intersection of the ray t·p (t ≥ 0) with the rectangle.
+            let (mut tin, mut tout) = (0.0f64, f64::INFINITY);
+            for (d, lo, hi) in [(p[0], u0, u1), (p[1], v0, v1)] {
+                if d.abs() < 1e-300 {
+                    if lo > 0.0 || hi < 0.0 {
+                        tout = -1.0;
+                    }
+                    continue;
+                }
+                let (ta, tb) = (lo / d, hi / d);
+                tin = tin.max(ta.min(tb));
+                tout = tout.min(ta.max(tb));
+            }
+            if tout > tin {
+                let (rho_in, rho_out) = (tin * tin * p2, tout * tout * p2);
+                let d = if rho_out <= 1.0 { (tin - tout) * (tin + tout) * p2 } else { rho_in - 1.0 };
+                let (a, b) = (rho_in.min(1.0), rho_out.min(1.0));
+                // dh(a, b) with a − b taken from the t's (exact to rounding).
+                let dq = if a == b { 0.0 } else { dh(a, b) / (a - b) * d };
+                sum += wt * dq / (1.0 + s * s);
+            }
+        }
+        total += sum * half;
+    }
+    total
 }
 
 /// The pieces of disc that the sliver texels of rows `b0 − REACH .. b1 + REACH` give to
@@ -833,6 +953,33 @@ mod tests {
             }
         }
         assert!(worst[0] < 2e-15 && worst[1] < 2e-15 && worst[2] < 6e-15, "sinc, cos, jac: {worst:?}");
+    }
+
+    /// [`angular_cut_area`] against `solid_angle::angular_rect` (the same integral in the ray
+    /// angle, with `sin_cos`) on every texel the rim cuts, member or sliver, of odd and even
+    /// sizes from 16 on (below, both Gauss rules are off by up to ~1e-9 on the huge texels):
+    /// 1e-12 of the texel's full (uncut) solid angle.
+    #[test]
+    fn angular_cut_area_equals_angular_rect() {
+        for w in [16usize, 33, 255, 256, 1001] {
+            let mut worst = 0.0f64;
+            for i in 0..w {
+                for j in 0..w {
+                    let (u0, u1, v0, v1) = crate::solid_angle::disc_texel_rect(w, i, j);
+                    let near = |a: f64, b: f64| if a > 0.0 { a } else if b < 0.0 { -b } else { 0.0 };
+                    let (nu, nv) = (near(u0, u1), near(v0, v1));
+                    let (fu, fv) = (u0.abs().max(u1.abs()), v0.abs().max(v1.abs()));
+                    if nu * nu + nv * nv >= 1.0 || fu * fu + fv * fv <= 1.0 {
+                        continue;
+                    }
+                    let want = crate::solid_angle::angular_rect(u0, u1, v0, v1);
+                    let full = (u1 - u0) * (v1 - v0) * std::f64::consts::PI.powi(2);
+                    worst = worst.max((angular_cut_area(u0, u1, v0, v1) - want).abs() / full);
+                }
+            }
+            eprintln!("angular cut areas {w}: {worst:.1e} of a texel");
+            assert!(worst < 1e-12, "{w}: {worst:e} of a texel");
+        }
     }
 
     /// The quadrant rows of a disc map ([`disc_row`], slivers from [`disc_slivers`] over blocks
