@@ -633,10 +633,69 @@ fn disc_row(layout: Layout, fma: bool, w: usize, y: usize, slivers: &[(usize, us
     x_end
 }
 
-/// The canonical row `b` of a cube face: the weights of all `n` columns and the directions of
-/// the right half `x ≥ n/2`.
-fn cube_row(n: usize, b: usize, dirs: &mut [[f64; 3]], wts: &mut [f64]) {
-    cube_row_weights(n, b, wts);
+/// `D(s) = atan2(s (t1 r0 − t0 r1), r0 r1 + s² t0 t1)`, `r_i = √(1+s²+t_i²)`, at the column
+/// edges `s_k = k h − 1`, `k = 0 ..= n/2`, of the row `[t0, t1]` of an `n×n` face (`n ≥ 16`),
+/// into `d`: `envmap::cube_row_weights`' edge function (a texel's solid angle is
+/// `D(s1) − D(s0)`), in a plain loop that vectorizes (its arc tangent by the same series
+/// `Σ (−1)^k z^(2k+1)/(2k+1)` to k = 10, |z| ≤ 2/n ≤ 1/8; the next term is below 1e-19 of z).
+#[inline(always)]
+fn cube_edges<const FMA: bool>(n: usize, t0: f64, t1: f64, d: &mut [f64]) {
+    let h = 2.0 / n as f64;
+    const ATAN: [f64; 11] = {
+        let mut c = [0.0; 11];
+        let mut k = 0;
+        while k < 11 {
+            c[k] = if k % 2 == 0 { 1.0 } else { -1.0 } / (2 * k + 1) as f64;
+            k += 1;
+        }
+        c
+    };
+    for (k, o) in d.iter_mut().enumerate() {
+        let s = k as f64 * h - 1.0;
+        let (r0, r1) = ((1.0 + s * s + t0 * t0).sqrt(), (1.0 + s * s + t1 * t1).sqrt());
+        let z = s * (t1 * r0 - t0 * r1) / (r0 * r1 + s * s * t0 * t1);
+        let z2 = z * z;
+        let mut p = 0.0f64;
+        for &c in ATAN.iter().rev() {
+            p = if FMA { p.mul_add(z2, c) } else { p * z2 + c };
+        }
+        *o = z * p;
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn cube_edges_avx2(n: usize, t0: f64, t1: f64, d: &mut [f64]) {
+    cube_edges::<true>(n, t0, t1, d)
+}
+
+/// The canonical row `b` of a cube face: the weights (`envmap::cube_row_weights`, to rounding)
+/// and directions of the right half `x ≥ n/2`; `edges` holds `n/2 + 1` values.
+fn cube_row(fma: bool, n: usize, b: usize, edges: &mut [f64], dirs: &mut [[f64; 3]], wts: &mut [f64]) {
+    if n < 16 {
+        cube_row_weights(n, b, wts);
+    } else {
+        let h = 2.0 / n as f64;
+        let t0 = b as f64 * h - 1.0;
+        let edges = &mut edges[..n / 2 + 1];
+        #[cfg(target_arch = "x86_64")]
+        if fma {
+            // SAFETY: `fma` is true only where the CPU has AVX2 and FMA (checked at run time).
+            unsafe { cube_edges_avx2(n, t0, t0 + h, edges) };
+        } else {
+            cube_edges::<false>(n, t0, t0 + h, edges);
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            let _ = fma;
+            cube_edges::<false>(n, t0, t0 + h, edges);
+        }
+        // D is odd in s and edge n−k is at −s_k (as in `cube_row_weights`).
+        let edge = |k: usize| if 2 * k <= n { edges[k] } else { -edges[n - k] };
+        for (x, o) in wts.iter_mut().enumerate().skip(n / 2) {
+            *o = edge(x + 1) - edge(x);
+        }
+    }
     let t = cube_centre(n, b);
     for (x, d) in dirs.iter_mut().enumerate().skip(n / 2) {
         let s = cube_centre(n, x);
@@ -868,7 +927,7 @@ pub(crate) fn project(map: &EnvMap, opts: &ProjectOptions) -> Option<Vec<f64>> {
                 let x_end = if disc {
                     disc_row(layout, fma, n, b, &slivers, &mut edges, &mut dirs, &mut wts)
                 } else {
-                    cube_row(n, b, &mut dirs, &mut wts);
+                    cube_row(fma, n, b, &mut edges, &mut dirs, &mut wts);
                     n
                 };
                 let mut x0 = n / 2;
@@ -979,6 +1038,32 @@ mod tests {
             }
             eprintln!("angular cut areas {w}: {worst:.1e} of a texel");
             assert!(worst < 1e-12, "{w}: {worst:e} of a texel");
+        }
+    }
+
+    /// [`cube_row`]'s right-half weights against `envmap::cube_row_weights` (itself tested
+    /// against the four-arc-tangent solid angle of each texel), odd and even sizes.
+    #[test]
+    fn cube_rows_equal_cube_row_weights() {
+        let fma = {
+            #[cfg(target_arch = "x86_64")]
+            {
+                crate::envmap::has_avx2_fma()
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            false
+        };
+        for n in (1usize..=40).chain([255, 1182]) {
+            let (mut edges, mut dirs, mut wts, mut want) = (vec![0.0; n + 1], vec![[0.0; 3]; n], vec![0.0; n], vec![0.0; n]);
+            for b in 0..n.div_ceil(2) {
+                for portable in [false, true] {
+                    cube_row(fma && !portable, n, b, &mut edges, &mut dirs, &mut wts);
+                    cube_row_weights(n, b, &mut want);
+                    for x in n / 2..n {
+                        assert!((wts[x] - want[x]).abs() <= 1e-13 * want[x], "{n} ({x}, {b}): {} vs {}", wts[x], want[x]);
+                    }
+                }
+            }
         }
     }
 
