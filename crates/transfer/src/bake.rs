@@ -333,8 +333,9 @@ fn glossy_set(v: usize, o: &BakeOptions, ng: usize, dirs: &mut Vec<[f32; 3]>, w:
 /// side of n·d (`offset_origin(p, ±n, eps)`), so both origins are computed once per vertex: the
 /// same bits as calling `spawn_ray` per ray, without a normalisation per ray.
 fn make_rays(p: [f32; 3], n: [f32; 3], dirs: &[[f32; 3]], eps: f32, rays: &mut Vec<Ray>) {
-    let front = offset_origin(p, n.map(|c| c * 1.0), eps);
-    let back = offset_origin(p, n.map(|c| c * -1.0), eps);
+    // spawn_ray's `n.map(|c| c * side)` for side ±1: exactly n and −n.
+    let front = offset_origin(p, n, eps);
+    let back = offset_origin(p, n.map(|c| -c), eps);
     rays.clear();
     rays.extend(dirs.iter().map(|&d| Ray {
         origin: if n[0] * d[0] + n[1] * d[1] + n[2] * d[2] >= 0.0 { front } else { back },

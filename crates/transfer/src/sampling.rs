@@ -115,7 +115,7 @@ const F32_TIE_MARGIN: u64 = 1024;
 fn rounds_stably_to_f32(p: f64) -> bool {
     let a = p.abs();
     let low = p.to_bits() & ((1 << 29) - 1);
-    (a >= 7.52316384526264e-37 /* 2^-120 */) & (a <= 1.329227995784916e36 /* 2^120 */) & (low.abs_diff(1 << 28) > F32_TIE_MARGIN)
+    (7.52316384526264e-37 /* 2^-120 */..=1.329227995784916e36 /* 2^120 */).contains(&a) & (low.abs_diff(1 << 28) > F32_TIE_MARGIN)
 }
 
 /// `(r cos φ, r sin φ)` in f64 and whether both round to f32 as libm's would (false: ask libm),
@@ -126,10 +126,11 @@ fn rounds_stably_to_f32(p: f64) -> bool {
 /// π/2, where the reduction's absolute error would matter) go to libm. Branch-free: the
 /// quadrant's swap and signs are bit masks.
 #[inline(always)]
+#[allow(clippy::excessive_precision)] // fdlibm's constants as published
 fn polar_fast(r: f64, phi: f64) -> (f64, f64, bool) {
     const P1: f64 = 1.570_796_326_734_125_614_17; // first 33 bits of π/2
     const P1T: f64 = 6.077_100_506_506_192_249_32e-11; // π/2 − P1
-    let in_range = (phi >= 0.0) & (phi < 8.0);
+    let in_range = (0.0..8.0).contains(&phi);
     let q = (phi * std::f64::consts::FRAC_2_PI + 0.5) as i64; // saturating; NaN → 0
     let qf = q as f64;
     let tau = (phi - qf * P1) - qf * P1T;
