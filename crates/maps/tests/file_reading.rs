@@ -462,7 +462,7 @@ use shlight_maps::io::exr_io;
 /// value arbitrary bits (NaN payloads, infinities, negatives, subnormals included).
 fn exr_sample(x: usize, y: usize, c: usize, wild: bool, rng: &mut u32) -> u32 {
     *rng = rng.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-    if wild && (x + 3 * y + c) % 5 == 0 {
+    if wild && (x + 3 * y + c).is_multiple_of(5) {
         *rng
     } else {
         (0.01 + (x * 7 + y * 3 + c * 11) as f32 / 64.0).to_bits()
