@@ -26,6 +26,11 @@
 //! reflection `M = −Q` is `D(Q) P S` with `P = (−1)^l`, since `y_l(−c) = (−1)^l y_l(c)`),
 //! and a `--rotate R` is folded into `M` as `R M`.
 //!
+//! **Disc geometry.** The quadrant's rows come from [`disc_row`]: inner texels from power series
+//! in `ρ = u² + v²` (Chebyshev-economized, [`DiscSeries`]), the texels the rim cuts their exact
+//! areas, and the sliver texels' pieces found once per block of rows ([`disc_slivers`]), by the
+//! rule of `envmap` (tested equal to the per-texel definitions).
+//!
 //! **Vectorized sums.** A span of an image row is loaded as f64 in planes of 4 texels per
 //! channel (`[chunk][channel][4]`), so that `Σ_x L_c(x)·g_i(x)` is a lane-wise multiply-add
 //! of 4 texels at a time for each channel, four functions per pass ([`span_dots`]).
