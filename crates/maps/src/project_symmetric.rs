@@ -64,7 +64,7 @@ const QB: usize = 4;
 /// The functions per pass of [`span_dots`] for `nc` functions: 3 where 3 divides `nc` and 4
 /// does not (lmax 2: 9 functions in 3 passes instead of 12 padded ones), else [`QB`].
 fn functions_per_pass(nc: usize) -> usize {
-    if nc % QB != 0 && nc % 3 == 0 {
+    if !nc.is_multiple_of(QB) && nc.is_multiple_of(3) {
         3
     } else {
         QB
@@ -198,7 +198,7 @@ fn span_dots_impl<const FMA: bool, const Q: usize>(rows: &[f64], cls: &[usize], 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn span_dots_avx2(rows: &[f64], cls: &[usize], tab: &[f64], stride: usize, chunks: usize, acc: &mut [[f64; LANES]]) {
-    if acc.len() % QB == 0 {
+    if acc.len().is_multiple_of(QB) {
         span_dots_impl::<true, QB>(rows, cls, tab, stride, chunks, acc)
     } else {
         span_dots_impl::<true, 3>(rows, cls, tab, stride, chunks, acc)
@@ -213,7 +213,7 @@ fn span_dots(fma: bool, rows: &[f64], cls: &[usize], tab: &[f64], stride: usize,
         return unsafe { span_dots_avx2(rows, cls, tab, stride, chunks, acc) };
     }
     let _ = fma;
-    if acc.len() % QB == 0 {
+    if acc.len().is_multiple_of(QB) {
         span_dots_impl::<false, QB>(rows, cls, tab, stride, chunks, acc)
     } else {
         span_dots_impl::<false, 3>(rows, cls, tab, stride, chunks, acc)
@@ -561,8 +561,8 @@ fn disc_row_interior<const FMA: bool>(angular: bool, w: usize, y: usize, x_end: 
         for (m, o) in bm.iter_mut().enumerate() {
             let mut binom = 1.0;
             let mut acc = 0.0;
-            for n in 0..K - m {
-                acc += series.jac[m + n] * binom * vn[n];
+            for (n, &v) in vn.iter().enumerate().take(K - m) {
+                acc += series.jac[m + n] * binom * v;
                 binom = binom * (m + n + 1) as f64 / (n + 1) as f64;
             }
             *o = acc / (2 * m + 1) as f64;
@@ -767,6 +767,7 @@ fn rgb(row: &[f32], x: usize) -> [f64; 3] {
 /// Chunk `c` of a span (columns `x0 + 4c ..`, `len` texels, mirrors from entry `off` on) loaded
 /// and folded texel by texel into `folds` (four class rows `st` apart, `[chunk][channel][TEX]`):
 /// the portable path, and the vector path's partial chunks.
+#[allow(clippy::too_many_arguments)]
 fn load_fold_chunk_scalar(rows: &RowPair, n: usize, x0: usize, len: usize, off: usize, c: usize, folds: &mut [f64], st: usize) {
     for l in 0..TEX {
         let j = c * TEX + l;
