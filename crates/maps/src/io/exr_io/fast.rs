@@ -4,8 +4,10 @@
 //!
 //! The header is parsed and validated by the `exr` crate (the same calls its image reader
 //! makes); this module reads the offset table and the chunks itself: chunks in parallel (rayon
-//! over bands of image rows, each worker with its own reader from `open`, through buffers of
-//! about one chunk), each inflated with libdeflate, the ZIP predictor undone (SSE2 prefix sums)
+//! over bands of image rows, each worker with its own reader from `open`: a band of 128 KiB of
+//! raw rows read in one call, or one wide ZIP chunk read into its own image rows and inflated
+//! from there into one chunk-sized buffer), each inflated with libdeflate, the ZIP predictor
+//! undone (SSE2 prefix sums)
 //! and the byte halves interleaved back, converted to f32 and written straight into the
 //! image's rows, each row checked for NaN/Inf/negative values while it is in cache.
 //!
