@@ -1073,6 +1073,34 @@ mod tests {
         }
     }
 
+    /// The vector loader-and-fold ([`load_fold`] with AVX2) gives the portable path's bits, on
+    /// spans with and without a self-mirrored first texel, partial last chunks and a middle row.
+    #[test]
+    fn load_fold_vector_path_equals_portable() {
+        #[cfg(target_arch = "x86_64")]
+        if crate::envmap::has_avx2_fma() {
+            for n in [1usize, 2, 7, 16, 33, 64] {
+                let row = |seed: usize| -> Vec<f32> { (0..3 * n).map(|k| (((k * 7919 + seed * 104729) % 1000) as f32) * 0.37 - 100.0).collect() };
+                let (top, bot) = (row(1), row(2));
+                for middle in [false, true] {
+                    let rows = RowPair { top: &top, bot: (!middle).then_some(&bot[..]) };
+                    for x0 in n / 2..n {
+                        for x1 in x0 + 1..=n {
+                            let len = x1 - x0;
+                            let (lo, hi) = (n - x1, (n - x0).min(n / 2));
+                            let off = len - (hi - lo);
+                            let (chunks, st) = (len.div_ceil(TEX), 3 * len.next_multiple_of(TEX));
+                            let (mut a, mut b) = (vec![f64::NAN; 4 * st], vec![f64::NAN; 4 * st]);
+                            load_fold(true, &rows, n, x0, len, off, chunks, &mut a, st);
+                            load_fold(false, &rows, n, x0, len, off, chunks, &mut b, st);
+                            assert!(a.iter().zip(&b).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} {x0}..{x1} middle {middle}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
     /// The quadrant rows of a disc map ([`disc_row`], slivers from [`disc_slivers`] over blocks
     /// of 1 and of 5 rows and the whole top half) against the per-texel definitions
     /// (`texel_solid_angle`: the exact area of texel ∩ disc plus the slivers found by its own
