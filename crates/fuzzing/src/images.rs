@@ -3,7 +3,8 @@
 //! Each harness decodes the bytes as the CLI does (`io::decode_image`, signature first) and, when
 //! that succeeds, checks what every reader promises: a non-empty image within the pixel cap.
 //! The OpenEXR harness also runs the streaming reader `io::read_image` uses (`decode_reader`,
-//! from an in-memory cursor: no temporary file) and checks that both paths agree.
+//! from an in-memory cursor: no temporary file) and checks that both paths agree, and that the
+//! fast scan-line reader, wherever it accepts a file, gives the `exr` crate's own answer.
 use shlight_maps::io::{self, exr_io};
 use shlight_maps::limits::MAX_IMAGE_PIXELS;
 use shlight_maps::Image;
@@ -41,6 +42,12 @@ pub fn exr(data: &[u8]) {
     if data.starts_with(&exr_io::MAGIC) {
         let bits = |i: &Option<Image>| i.as_ref().map(|i| (i.width(), i.height(), i.data().iter().map(|v| v.to_bits()).collect::<Vec<_>>()));
         assert_eq!(bits(&in_memory), bits(&streamed), "decode and decode_reader disagree");
+        // Whatever the fast path (scan-line NONE/ZIPS/ZIP) accepts, the `exr` crate's reader must
+        // accept too, with the same bits: the fast path is only a faster route to its answer.
+        if let Ok((fast, _)) = exr_io::decode_fast_path(data) {
+            let reference = exr_io::decode_exr_crate(data, path).ok().map(|(img, _)| img);
+            assert_eq!(bits(&Some(fast)), bits(&reference), "the OpenEXR fast path and the exr crate disagree");
+        }
     }
 }
 pub fn png(data: &[u8]) {
