@@ -368,7 +368,7 @@ fn disc_area(layout: Layout, w: usize, i: usize, j: usize) -> f64 {
 /// A texel whose centre is outside the disc but which overlaps it (a "sliver" texel) gives its
 /// piece of the disc to the nearest member texel inward along the ray from the centre of the
 /// disc through its own centre. Returns that receiver (row, column).
-fn disc_receiver(w: usize, i: usize, j: usize) -> (usize, usize) {
+pub(crate) fn disc_receiver(w: usize, i: usize, j: usize) -> (usize, usize) {
     let half = w as f64 / 2.0;
     let (u, v) = ((j as f64 + 0.5 - half) / half, (half - i as f64 - 0.5) / half);
     let r = (u * u + v * v).sqrt();
@@ -391,7 +391,7 @@ fn disc_receiver(w: usize, i: usize, j: usize) -> (usize, usize) {
 
 /// Whether texel (i, j) is a sliver: not a member, but overlapping the disc.
 #[inline]
-fn disc_sliver(w: usize, i: usize, j: usize) -> bool {
+pub(crate) fn disc_sliver(w: usize, i: usize, j: usize) -> bool {
     if disc_member(w, i, j) {
         return false;
     }
@@ -402,7 +402,7 @@ fn disc_sliver(w: usize, i: usize, j: usize) -> bool {
 }
 
 /// Receivers lie within this many texels of their donors (in rows and columns).
-const REACH: usize = 3;
+pub(crate) const REACH: usize = 3;
 
 /// The weight of one texel of a disc map (as [`disc_row_weights`] gives it).
 fn disc_texel_weight(layout: Layout, w: usize, y: usize, x: usize) -> f64 {

@@ -40,7 +40,7 @@
 //!
 //! Work is split into fixed blocks of canonical rows (independent of the thread count), summed
 //! in order: bit-for-bit the same result on any number of threads.
-use crate::envmap::{cube_centre, cube_row_weights, disc_member};
+use crate::envmap::{cube_centre, cube_row_weights, disc_member, disc_receiver, disc_sliver, REACH};
 use crate::layout::{CubeFace, Layout, HCROSS_SLOTS, VCROSS_SLOTS};
 use crate::project::{Mat3, ProjectOptions};
 use crate::EnvMap;
@@ -311,43 +311,6 @@ fn horner<const FMA: bool>(c: &[f64; SERIES_TERMS], x: f64) -> f64 {
     s
 }
 
-/// Receivers lie within this many texels of their sliver donors (rows and columns), as in
-/// `envmap` (`REACH`).
-const REACH: usize = 3;
-
-/// Whether texel (row i, column j) of a `w×w` disc map overlaps the disc (its nearest point is
-/// inside), as `envmap::disc_sliver` tests it.
-#[inline]
-fn disc_overlaps(w: usize, i: usize, j: usize) -> bool {
-    let (u0, u1, v0, v1) = crate::solid_angle::disc_texel_rect(w, i, j);
-    let near = |a: f64, b: f64| if a > 0.0 { a } else if b < 0.0 { -b } else { 0.0 };
-    let (nu, nv) = (near(u0, u1), near(v0, v1));
-    nu * nu + nv * nv < 1.0
-}
-
-/// The receiver (row, column) of the sliver texel (i, j): the first member texel inward along
-/// the ray from the disc's centre through the sliver's centre. The rule of
-/// `envmap::disc_receiver`, step for step (the weights are tested equal to the per-texel ones).
-fn disc_receiver(w: usize, i: usize, j: usize) -> (usize, usize) {
-    let half = w as f64 / 2.0;
-    let (u, v) = ((j as f64 + 0.5 - half) / half, (half - i as f64 - 0.5) / half);
-    let r = (u * u + v * v).sqrt();
-    let (du, dv) = (u / r, v / r);
-    let mut t = 1.0 - 1e-12;
-    loop {
-        let (pu, pv) = (du * t, dv * t);
-        let jj = (((pu + 1.0) * half).floor() as isize).clamp(0, w as isize - 1) as usize;
-        let ii = (((1.0 - pv) * half).floor() as isize).clamp(0, w as isize - 1) as usize;
-        if disc_member(w, ii, jj) {
-            return (ii, jj);
-        }
-        t -= 0.5 / half;
-        if t <= 0.0 {
-            return (w / 2, w / 2);
-        }
-    }
-}
-
 /// The last member column of row `i` of a `w×w` disc map (its members are the columns
 /// `w−1−last ..= last`, centres inside the disc), or `None` for a row without members.
 fn last_member(w: usize, i: usize) -> Option<usize> {
@@ -511,7 +474,7 @@ fn disc_slivers(layout: Layout, w: usize, b0: usize, b1: usize) -> Vec<(usize, u
             None => (w / 2, (w / 2).checked_sub(1)),
         };
         let mut visit = |j: usize| {
-            if disc_member(w, i, j) || !disc_overlaps(w, i, j) {
+            if !disc_sliver(w, i, j) {
                 return false;
             }
             let (ri, rj) = disc_receiver(w, i, j);
